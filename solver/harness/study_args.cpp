@@ -36,4 +36,12 @@ Bound read_bound(const toml::table& table, const std::string& path, const std::s
   return out;
 }
 
+MinBound read_min_bound(const toml::table& table, const std::string& path, const std::string& key) {
+  io::TableReader r(table, path);
+  io::TableReader b(*r.table(key, true), r.path(key));
+  MinBound out{b.real("min", std::nullopt, -1e9, 1e9), b.string("why", std::nullopt)};
+  b.finish();
+  return out;
+}
+
 }  // namespace sph::harness

@@ -21,10 +21,17 @@ struct Bound {
   std::string why;
 };
 
+//! A lower bound from checks.toml: a table { min = ..., why = "..." }.
+struct MinBound {
+  double min;
+  std::string why;
+};
+
 //! Parses the arguments, creates `out`, reads checks.toml; throws InputError with the usage line.
 StudyArgs parse_study_args(int argc, char** argv, const std::string& name);
 
 //! Reads the bound table `key` of `table` (dotted path `path` for messages); unknown keys rejected.
 Bound read_bound(const toml::table& table, const std::string& path, const std::string& key);
+MinBound read_min_bound(const toml::table& table, const std::string& path, const std::string& key);
 
 }  // namespace sph::harness

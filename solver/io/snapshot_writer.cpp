@@ -58,7 +58,7 @@ SnapshotWriter::SnapshotWriter(std::string dir, std::vector<std::string> phases,
     : dir_(std::move(dir)), phases_(std::move(phases)), sha_(std::move(git_sha)) {}
 
 template <int D>
-void SnapshotWriter::write(const Fluid<D>& f, const Walls<D>& w, long step, Real t) {
+void SnapshotWriter::write(const Fluid<D>& f, const Walls<D>& w, long step, Real t, const std::vector<int>& surface) {
   char name[64];
   std::snprintf(name, sizeof name, "particles_%06ld.h5", step);
   const std::filesystem::path final_path = std::filesystem::path(dir_) / name;
@@ -87,6 +87,8 @@ void SnapshotWriter::write(const Fluid<D>& f, const Walls<D>& w, long step, Real
   write_dataset(gf, "pressure", std::vector<double>(f.p.begin(), f.p.begin() + f.n_local), nf, 1, "Pa (gauge)");
   write_dataset(gf, "phase", as_double(std::vector<int>(f.phase.begin(), f.phase.begin() + f.n_local)), nf, 1, "index");
   write_dataset(gf, "id", as_double(std::vector<Index>(f.id.begin(), f.id.begin() + f.n_local)), nf, 1, "-");
+  const bool has_surface = surface.size() == static_cast<std::size_t>(f.n_local) && f.n_local > 0;
+  if (has_surface) write_dataset(gf, "surface", as_double(surface), nf, 1, "class: 0 interior, 1 free surface, 2 splash, -1 light phase");
   H5Gclose(gf);
   const hid_t gw = H5Gcreate2(file, "walls", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   write_dataset(gw, "position", as3<D>(w.x), nw, 3, "m");
@@ -96,7 +98,7 @@ void SnapshotWriter::write(const Fluid<D>& f, const Walls<D>& w, long step, Real
   H5Gclose(gw);
   if (H5Fclose(file) < 0) throw RunError("cannot write snapshot " + tmp.string());
   std::filesystem::rename(tmp, final_path);
-  entries_.push_back({name, t, static_cast<Index>(nf), static_cast<Index>(nw)});
+  entries_.push_back({name, t, static_cast<Index>(nf), static_cast<Index>(nw), has_surface});
   files_.push_back(final_path.string());
   write_xdmf();
 }
@@ -132,7 +134,7 @@ void SnapshotWriter::adopt_existing(long last_step) {
       }
       return static_cast<Index>(dims[0]);
     };
-    entries_.push_back({name, t, rows("fluid/pressure"), rows("walls/pressure")});
+    entries_.push_back({name, t, rows("fluid/pressure"), rows("walls/pressure"), rows("fluid/surface") > 0});
     files_.push_back(path);
     H5Fclose(f);
   }
@@ -167,6 +169,7 @@ void SnapshotWriter::write_xdmf() const {
         if (std::string(group) == "fluid") {
           attr("density", "density", false);
           attr("phase", "phase", false);
+          if (e.surface) attr("surface", "surface", false);
         }
         o << " </Grid>\n";
       }
@@ -177,8 +180,8 @@ void SnapshotWriter::write_xdmf() const {
   std::filesystem::rename(tmp, path);
 }
 
-template void SnapshotWriter::write<1>(const Fluid<1>&, const Walls<1>&, long, Real);
-template void SnapshotWriter::write<2>(const Fluid<2>&, const Walls<2>&, long, Real);
-template void SnapshotWriter::write<3>(const Fluid<3>&, const Walls<3>&, long, Real);
+template void SnapshotWriter::write<1>(const Fluid<1>&, const Walls<1>&, long, Real, const std::vector<int>&);
+template void SnapshotWriter::write<2>(const Fluid<2>&, const Walls<2>&, long, Real, const std::vector<int>&);
+template void SnapshotWriter::write<3>(const Fluid<3>&, const Walls<3>&, long, Real, const std::vector<int>&);
 
 }  // namespace sph::io

@@ -17,8 +17,10 @@ class SnapshotWriter {
   //! `dir` is the output folder; `phases` the phase names (written as an attribute).
   SnapshotWriter(std::string dir, std::vector<std::string> phases, std::string git_sha);
 
+  //! `surface`: the free-surface class per fluid particle (0 interior, 1 surface, 2 splash, -1 light
+  //! phase; physics/free_surface.hpp), written as /fluid/surface when not empty.
   template <int D>
-  void write(const Fluid<D>& f, const Walls<D>& w, long step, Real t);
+  void write(const Fluid<D>& f, const Walls<D>& w, long step, Real t, const std::vector<int>& surface = {});
 
   const std::vector<std::string>& files() const { return files_; }
   //! After a restart: lists the snapshots already in the folder up to `last_step` in the XDMF again.
@@ -33,6 +35,7 @@ class SnapshotWriter {
     std::string file;
     Real t;
     Index n_fluid, n_walls;
+    bool surface;
   };
   std::vector<Entry> entries_;
   std::vector<std::string> files_;

@@ -128,12 +128,13 @@ std::vector<std::string> TableReader::strings(const std::string& key, const std:
   if (node == nullptr) return fallback;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  if (allowed.empty()) list = "any string";
   auto arr = node->as_array();
   if (!arr) throw InputError(path(key) + " = " + show(*node) + " must be an array of names (from " + list + ")");
   std::vector<std::string> out;
   for (const auto& e : *arr) {
     const auto v = e.value<std::string>();
-    if (!v || std::find(allowed.begin(), allowed.end(), *v) == allowed.end())
+    if (!v || (!allowed.empty() && std::find(allowed.begin(), allowed.end(), *v) == allowed.end()))
       throw InputError(path(key) + " = " + show(*node) + ": every entry must be one of " + list);
     out.push_back(*v);
   }

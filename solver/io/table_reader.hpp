@@ -32,7 +32,7 @@ class TableReader {
   //! An array of `n` reals (n = dimension), each in [lo, hi].
   std::vector<Real> reals(const std::string& key, std::optional<std::vector<Real>> fallback, std::size_t n, Real lo,
                           Real hi);
-  //! An array of names, each from `allowed`.
+  //! An array of names, each from `allowed` (empty: any string).
   std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& fallback,
                                    const std::vector<std::string>& allowed);
   //! A sub-table (required unless optional); the returned reader shares nothing with this one.

@@ -55,6 +55,37 @@ NumericsSpec read_numerics(const toml::table* t) {
   return n;
 }
 
+ShiftingSpec read_shifting(const toml::table* t, int dim) {
+  ShiftingSpec s;
+  if (t == nullptr) return s;
+  TableReader r(*t, "shifting");
+  s.model = r.choice("model", s.model, {"none", "multiphase"});
+  s.coefficient = r.real("coefficient", s.coefficient, 0.0, 100.0);
+  s.velocity = r.choice("velocity", s.velocity, {"global_max", "local"});
+  s.max_shift_over_dx = r.real("max_shift_over_dx", s.max_shift_over_dx, 0.0, 1.0);
+  s.density = r.choice("density", s.density, {"none", "mass_consistent"});
+  r.finish();
+  if (s.model != "none" && dim < 2)
+    throw InputError("shifting.model = \"" + s.model + "\" needs case.dimension 2 or 3 (the free-surface detection is 2D/3D); use \"none\" in 1D");
+  return s;
+}
+
+FreeSurfaceSpec read_free_surface(const toml::table* t, int dim) {
+  FreeSurfaceSpec s;
+  s.div_r_threshold = dim == 3 ? 2.4 : dim == 2 ? 1.5 : 0.75;  // method.md §7.3 (half-plane values 1.234 / 1.968)
+  if (t == nullptr) return s;
+  TableReader r(*t, "free_surface");
+  s.div_r_threshold = r.real("div_r_threshold", s.div_r_threshold, 0.0, 3.0);
+  s.lambda_threshold = r.real("lambda_threshold", s.lambda_threshold, 0.0, 1.0);
+  s.splash_lambda = r.real("splash_lambda", s.splash_lambda, 0.0, 1.0);
+  s.vicinity_over_h = r.real("vicinity_over_h", s.vicinity_over_h, 0.0, 3.0);
+  if (s.splash_lambda > s.lambda_threshold)
+    throw InputError("free_surface.splash_lambda = " + std::to_string(s.splash_lambda) + " must not exceed free_surface.lambda_threshold = " +
+                     std::to_string(s.lambda_threshold));
+  r.finish();
+  return s;
+}
+
 RunSpec read_run(const toml::table* t) {
   if (t == nullptr) throw InputError("[run] is missing (it needs t_end and dx)");
   TableReader r(*t, "run");
@@ -105,6 +136,8 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
     s.phases.push_back(p);
   }
   s.numerics = read_numerics(top.table("numerics", false));
+  s.shifting = read_shifting(top.table("shifting", false), s.dim);
+  s.free_surface = read_free_surface(top.table("free_surface", false), s.dim);
   s.run = read_run(top.table("run", false));
   {
     std::vector<Real> g0(D, 0.0);
@@ -201,6 +234,15 @@ toml::table to_toml(const CaseSpec& s) {
                                    {"dt_min", n.dt_min},
                                    {"gravity_ramp_time", n.gravity_ramp_time},
                                    {"probe_min_kernel_sum", n.probe_min_kernel_sum}});
+  t.insert("shifting", toml::table{{"model", s.shifting.model},
+                                   {"coefficient", s.shifting.coefficient},
+                                   {"velocity", s.shifting.velocity},
+                                   {"max_shift_over_dx", s.shifting.max_shift_over_dx},
+                                   {"density", s.shifting.density}});
+  t.insert("free_surface", toml::table{{"div_r_threshold", s.free_surface.div_r_threshold},
+                                       {"lambda_threshold", s.free_surface.lambda_threshold},
+                                       {"splash_lambda", s.free_surface.splash_lambda},
+                                       {"vicinity_over_h", s.free_surface.vicinity_over_h}});
   t.insert("run", toml::table{{"t_end", s.run.t_end},
                               {"dx", s.run.dx},
                               {"output_interval", s.run.output_interval},

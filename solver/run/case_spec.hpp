@@ -38,6 +38,29 @@ struct NumericsSpec {
   Real probe_min_kernel_sum = 0.3;  //!< probe "no data" below this fluid kernel sum (method.md §10.6) [-]
 };
 
+//! Particle shifting ([shifting], method.md §7.1-7.2, physics/shifting.hpp).
+struct ShiftingSpec {
+  //! "none" or "multiphase" (water first with air ignored and the free-surface projection, then air
+  //! among all fluid particles: seed Eqs. 14-15). The paper's cases switch it on in their case files.
+  std::string model = "none";
+  Real coefficient = 2.0;                //!< A_s of seed Eq. 14
+  std::string velocity = "global_max";   //!< "global_max" (seed: |u|_max) or "local" (|u_a|, Mokos 2017) [U]
+  Real max_shift_over_dx = 0.1;          //!< cap |delta r| <= this * dx (DualSPHysics practice) [U]
+  //! Density after the shift [U]: "none" (the seed mentions no correction) or "mass_consistent"
+  //! (water: rho_a *= 1 - div(delta r)_a: the particle keeps its mass, so its density follows its volume).
+  std::string density = "mass_consistent";
+};
+
+//! Free-surface detection ([free_surface], method.md §7.3, physics/free_surface.hpp).
+struct FreeSurfaceSpec {
+  Real div_r_threshold = 0;  //!< div r below this: candidate; default by dimension: 1.5 (2D), 2.4 (3D)
+  Real lambda_threshold = 0.75;  //!< lambda_min(M) at or below this: candidate as well (Marrone 2010)
+  Real splash_lambda = 0.2;  //!< lambda_min(M) at or below this: splash / isolated (Marrone 2010) [U]
+  //! Interior particles closer than this * h to a surface particle are shifted with that particle's
+  //! tangential projection [U] (default: the kernel support 3h, where the surface truncates grad C); 0: off.
+  Real vicinity_over_h = 3.0;
+};
+
 struct RunSpec {
   Real t_end = 0;             //!< end time [s]
   Real dx = 0;                //!< particle spacing [m]
@@ -70,6 +93,8 @@ struct CaseSpec {
   int dim = 2;
   std::vector<PhaseSpec> phases;
   NumericsSpec numerics;
+  ShiftingSpec shifting;
+  FreeSurfaceSpec free_surface;
   RunSpec run;
   std::vector<Real> gravity;         //!< D components [m/s^2]
   std::vector<Real> domain_min, domain_max;  //!< particles outside stop the run [m]

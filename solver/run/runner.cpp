@@ -75,7 +75,7 @@ struct Manifest {
       << "  \"fluid_particles\": " << particles << ",\n  \"wall_particles\": " << walls << ",\n"
       << "  \"particle_steps_per_second\": " << (wall > 0 ? static_cast<double>(particles) * steps / wall : 0.0) << ",\n"
       << "  \"timers_seconds\": {\"neighbours\": " << timers.neighbours << ", \"walls\": " << timers.walls
-      << ", \"rates\": " << timers.rates << ", \"bodies\": " << timers.bodies << ", \"update\": " << timers.update << "}\n}\n";
+      << ", \"rates\": " << timers.rates << ", \"bodies\": " << timers.bodies << ", \"update\": " << timers.update << ", \"shifting\": " << timers.shifting << "}\n}\n";
     write_atomic(path, o.str());
   }
 };
@@ -189,6 +189,11 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
     }
   };
 
+  auto write_snapshot = [&] {  // with the free-surface classes of the last shifting pass, when there is one
+    std::vector<int> surface;
+    for (auto k : sim.surface().cls) surface.push_back(static_cast<int>(k));
+    snapshots.write(sim.fluid(), sim.walls(), sim.step_count(), sim.time(), surface);
+  };
   const auto t_start = Clock::now();
   auto last_progress = t_start;
   Real next_output = spec.run.output_interval;
@@ -198,7 +203,8 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
     if (spec.run.output_interval > 0) next_output = (std::floor(sim.time() / spec.run.output_interval) + 1.0) * spec.run.output_interval;
     next_probe = sim.time();
   } else {
-    snapshots.write(sim.fluid(), sim.walls(), 0, 0.0);
+    if (spec.shifting.model != "none") sim.detect_surface();
+    write_snapshot();
   }
   g_stop_signal = 0;
   std::signal(SIGINT, on_stop_signal);
@@ -222,7 +228,7 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
         next_probe += spec.run.probe_interval;
       }
       if (spec.run.output_interval > 0 && sim.time() >= next_output - 1e-15 && sim.time() < spec.run.t_end) {
-        snapshots.write(sim.fluid(), sim.walls(), sim.step_count(), sim.time());
+        write_snapshot();
         next_output += spec.run.output_interval;
       }
       const auto now = Clock::now();
@@ -264,13 +270,13 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
     if (probes.is_open()) probes.flush();
     if (bodies_csv.is_open()) bodies_csv.flush();
     diagnostics.flush();
-    snapshots.write(sim.fluid(), sim.walls(), sim.step_count(), sim.time());
+    write_snapshot();
     finish_manifest("failed", e.what());
     throw RunError(std::string(e.what()) + "; last state written to " + snapshots.files().back());
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  snapshots.write(sim.fluid(), sim.walls(), sim.step_count(), sim.time());
+  write_snapshot();
   finish_manifest("completed", "");
   if (!opt.quiet) {
     const auto& tm = sim.timers();
@@ -278,9 +284,9 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
     std::printf("completed: %ld steps, t = %.6e s, %ld fluid + %ld wall particles, wall %.2f s, %.3e particle-steps/s\n",
                 sim.step_count(), sim.time(), static_cast<long>(man.particles), static_cast<long>(man.walls), tot,
                 tot > 0 ? static_cast<double>(man.particles) * sim.step_count() / tot : 0.0);
-    std::printf("timing: neighbours %.2f s, walls %.2f s, rates %.2f s, bodies %.2f s, update %.2f s, other (output) %.2f s\n",
-                tm.neighbours, tm.walls, tm.rates, tm.bodies, tm.update,
-                tot - tm.neighbours - tm.walls - tm.rates - tm.bodies - tm.update);
+    std::printf("timing: neighbours %.2f s, walls %.2f s, rates %.2f s, bodies %.2f s, update %.2f s, shifting %.2f s, other (output) %.2f s\n",
+                tm.neighbours, tm.walls, tm.rates, tm.bodies, tm.update, tm.shifting,
+                tot - tm.neighbours - tm.walls - tm.rates - tm.bodies - tm.update - tm.shifting);
   }
   RunSummary s;
   s.status = "completed";

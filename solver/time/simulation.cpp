@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "physics/riemann_sph.hpp"
+#include "physics/shifting.hpp"
 #include "physics/wall_dummy.hpp"
 #include "riemann/registry.hpp"
 
@@ -286,6 +287,39 @@ void Simulation<D>::step() {
   place_body_dummies();
   timers_.update += seconds_since(t0);
   check_health("after the corrector");
+  if (spec_.shifting.model != "none") {
+    t0 = Clock::now();
+    apply_shifting();
+    timers_.shifting += seconds_since(t0);
+    check_health("after particle shifting");
+  }
+}
+
+template <int D>
+void Simulation<D>::detect_surface() {
+  rebuild_neighbours();  // a stable re-sort: the identity when called between steps, needed before the first
+  classify_surface();
+}
+
+template <int D>
+void Simulation<D>::classify_surface() {
+  if constexpr (D >= 2) {
+    const physics::FreeSurfaceParams prm{spec_.free_surface.div_r_threshold, spec_.free_surface.lambda_threshold,
+                                         spec_.free_surface.splash_lambda, spec_.free_surface.vicinity_over_h * h_};
+    physics::detect_free_surface(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, surface_);
+  }
+}
+
+template <int D>
+void Simulation<D>::apply_shifting() {
+  // The cell lists of this step are still valid: particles moved less than the cells' skin (simulation.hpp).
+  if constexpr (D >= 2) {
+    classify_surface();
+    const physics::ShiftingParams prm{spec_.shifting.coefficient, spec_.shifting.velocity == "local",
+                                      spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent"};
+    last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, shift_, shift_all_, scratch_real_);
+    if (prm.mass_consistent) update_eos();
+  }
 }
 
 template <int D>

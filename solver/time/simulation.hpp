@@ -14,6 +14,7 @@
 #include "kernels/gaussian.hpp"
 #include "neighbors/cell_list.hpp"
 #include "particles/particles.hpp"
+#include "physics/free_surface.hpp"
 #include "run/case_spec.hpp"
 
 namespace sph {
@@ -27,7 +28,7 @@ struct Scene {
 
 //! Wall-clock seconds spent per phase of the step.
 struct StepTimers {
-  double neighbours = 0, walls = 0, rates = 0, bodies = 0, update = 0;
+  double neighbours = 0, walls = 0, rates = 0, bodies = 0, update = 0, shifting = 0;
 };
 
 template <int D>
@@ -57,6 +58,13 @@ class Simulation {
   const CellList<D>& fluid_cells() const { return fluid_cells_; }
   const run::CaseSpec& spec() const { return spec_; }
   const StepTimers& timers() const { return timers_; }
+  //! The free-surface classes of the last shifting pass (empty when shifting is off), in the current
+  //! particle order; detect_surface() re-sorts the particles by cell and recomputes them for the current
+  //! positions.
+  const physics::SurfaceField<D>& surface() const { return surface_; }
+  void detect_surface();
+  //! Largest shift |delta r| of the last step [m] (0 when shifting is off).
+  Real last_max_shift() const { return last_shift_; }
   Vec<D> gravity(Real t) const;
   //! Total mass [kg] and linear momentum [kg m/s] of the fluid (per unit depth^(3-D)).
   Real total_mass() const;
@@ -69,6 +77,8 @@ class Simulation {
   void place_body_dummies();
   void reduce_body_loads(Real t);
   void check_health(const char* where) const;
+  void apply_shifting();
+  void classify_surface();
 
   run::CaseSpec spec_;
   Fluid<D> fluid_;
@@ -91,6 +101,9 @@ class Simulation {
   std::vector<Real> scratch_real_;
   std::vector<int> scratch_int_;
   std::vector<Vec<D>> scratch_vec_;
+  physics::SurfaceField<D> surface_;
+  std::vector<Vec<D>> shift_, shift_all_;
+  Real last_shift_ = 0;
   StepTimers timers_;
 };
 

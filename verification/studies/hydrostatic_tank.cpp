@@ -53,7 +53,15 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < levels; ++k) {
         char set_dx[64];
         std::snprintf(set_dx, sizeof set_dx, "run.dx=%.17g", dxs[k]);
-        const auto spec = sph::run::load_case((fs::path(case_dir) / (name + ".toml")).string(), {set_dx});
+        std::string file = name;  // a [study.variants] entry runs another case file with --set overrides
+        std::vector<std::string> sets{set_dx};
+        if (const toml::table* v = checks["study"]["variants"][name].as_table()) {
+          sph::io::TableReader vr(*v, "study.variants." + name);
+          file = vr.string("case", std::nullopt);
+          for (const auto& o : vr.strings("set", {}, {})) sets.push_back(o);
+          vr.finish();
+        }
+        const auto spec = sph::run::load_case((fs::path(case_dir) / (file + ".toml")).string(), sets);
         sph::io::TableReader geo(spec.geometry, "geometry");
         const Real W = spec.geometry["width"].value<double>().value();
         const Real H = spec.geometry["water_depth"].value<double>().value();

@@ -1,0 +1,155 @@
+//! \file free_surface.hpp
+//! \brief Free-surface detection of the heavy phase (method.md §7.3; Marrone et al. 2010 with the
+//! divergence-of-position screen of Lee et al. 2008), air particles ignored (method.md §7.2 step 1):
+//!   sums over heavy-phase neighbours and wall dummies (walls count as fluid, as in DualSPHysics):
+//!     grad C_a = sum_b grad_a W_ab V_b,   M_a = sum_b V_b r_ba (x) grad_a W_ab   (r_ba = r_b - r_a),
+//!     div r_a = trace M_a = -sum_b r_ab . grad_a W_ab V_b   (= d in the bulk);
+//!   div r_a >= div_r_threshold and lambda_min(M_a) > lambda_threshold -> interior (A_3) (the screens of
+//!   Lee 2008 and Marrone 2010; div r alone misses a surface particle in the corner of a wall that rises
+//!   above the water: div r = 1.498 there on the regular 2D lattice, lambda_min = 0.5);
+//!   lambda_min(M_a) <= splash_lambda                -> splash / isolated (A_1) [U: method.md §7.3];
+//!   otherwise the outward normal n_a = -L_a grad C_a / |L_a grad C_a|, L_a = M_a^-1 (seed Eq. 16, with
+//!   r_ba so that n points out of the fluid), and the umbrella scan with T = r_a + h n_a: a is interior if
+//!   some heavy-phase neighbour b (walls excluded: a wall rising above the water beside a surface
+//!   particle does not cover it) has |r_ba| >= sqrt(2) h and |r_b - T| < h, or |r_ba| < sqrt(2) h and (2D)
+//!   |n.(r_b - T)| + |tau.(r_b - T)| < h, (3D) the angle between r_ba and n below pi/4; else surface (A_2).
+//! Then interior particles closer than vicinity_radius to a surface particle become near_surface with that
+//! particle's normal (Lind et al. 2012 / Khayyer et al. 2017 practice; the seed's A_2 is not defined
+//! further) [U]. With the radial Gaussian gradient M_a is symmetric (sum of w r_ba r_ba^T, w >= 0).
+#pragma once
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "kernels/gaussian.hpp"
+#include "neighbors/cell_list.hpp"
+#include "particles/particles.hpp"
+
+namespace sph::physics {
+
+//! Classes of a heavy-phase particle (A_1, A_2, A_3 of method.md §7.2); light-phase particles: not_heavy.
+//! near_surface: interior particles within vicinity_radius of a surface particle (they take its normal).
+enum class SurfaceClass : std::int8_t { interior = 0, surface = 1, splash = 2, near_surface = 3, not_heavy = -1 };
+
+struct FreeSurfaceParams {
+  Real div_r_threshold = 1.5;  //!< div r below this: candidate (method.md §7.3: 1.5 in 2D, 2.4 in 3D)
+  Real lambda_threshold = 0.75;//!< lambda_min(M) at or below this: candidate too (Marrone 2010's 0.75)
+  Real splash_lambda = 0.2;    //!< lambda_min(M) at or below this: splash / isolated (Marrone 2010's 0.2)
+  Real vicinity_radius = 0;    //!< interior particles closer than this [m] to a surface particle: near_surface (0: none)
+};
+
+//! Per-particle result, in the current particle order (valid until the next reordering).
+template <int D>
+struct SurfaceField {
+  std::vector<SurfaceClass> cls;
+  std::vector<Vec<D>> grad_C;  //!< grad C over heavy phase + walls [1/m]
+  std::vector<Vec<D>> normal;  //!< outward unit normal of surface particles, and for near_surface ones
+                               //!< that of the nearest surface particle (zero otherwise)
+  std::vector<Real> div_r;     //!< div r [-]
+  std::vector<Real> lambda_min;//!< smallest eigenvalue of M_a [-]
+};
+
+namespace detail {
+template <int D>
+bool hides(const Vec<D>& r_ba, const Vec<D>& n, Real h) {
+  const Real d = r_ba.norm();
+  const Vec<D> bT = r_ba - h * n;  // r_b - T
+  if (d >= std::sqrt(2.0) * h) return bT.squaredNorm() < h * h;
+  if constexpr (D == 2) {
+    const Vec<D> tau(-n[1], n[0]);
+    return std::fabs(n.dot(bT)) + std::fabs(tau.dot(bT)) < h;
+  } else {
+    return n.dot(r_ba) > d * std::sqrt(0.5);  // cone of half-angle pi/4 about n
+  }
+}
+}  // namespace detail
+
+//! Classifies the heavy-phase (phase 0) particles of `f` (sorted by `fluid_cells`).
+template <int D>
+void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells, const CellList<D>& wall_cells,
+                         const kernels::Gaussian<D>& W, const FreeSurfaceParams& prm, SurfaceField<D>& out) {
+  static_assert(D >= 2, "free-surface detection needs 2 or 3 dimensions");
+  const Index N = f.n_local;
+  out.cls.assign(static_cast<std::size_t>(N), SurfaceClass::not_heavy);
+  out.grad_C.assign(static_cast<std::size_t>(N), Vec<D>::Zero());
+  out.normal.assign(static_cast<std::size_t>(N), Vec<D>::Zero());
+  out.div_r.assign(static_cast<std::size_t>(N), 0.0);
+  out.lambda_min.assign(static_cast<std::size_t>(N), 0.0);
+  const Real h = W.h(), r2_max = W.support_radius() * W.support_radius(), V_w = w.volume;
+#pragma omp parallel for schedule(static)
+  for (Index a = 0; a < N; ++a) {
+    if (f.phase[a] != 0) continue;
+    const Vec<D> x_a = f.x[a];
+    const long cell_a = fluid_cells.key(a);
+    Vec<D> gC = Vec<D>::Zero();
+    Mat<D> M = Mat<D>::Zero();
+    auto add = [&](const Vec<D>& x_b, Real V_b) {
+      const Vec<D> r_ab = x_a - x_b;
+      const Real r2 = r_ab.squaredNorm();
+      if (r2 >= r2_max || r2 == 0.0) return;
+      const Vec<D> gW = W.grad_factor(std::sqrt(r2)) * r_ab;
+      gC += V_b * gW;
+      M.noalias() -= V_b * r_ab * gW.transpose();  // r_ba (x) grad W
+    };
+    fluid_cells.visit(cell_a, [&](Index b) {
+      if (b != a && f.phase[b] == 0) add(f.x[b], f.m[b] / f.rho[b]);
+    });
+    if (w.size() > 0) wall_cells.visit(cell_a, [&](Index b) { add(w.x[b], V_w); });
+    const std::size_t i = static_cast<std::size_t>(a);
+    out.grad_C[i] = gC;
+    out.div_r[i] = M.trace();
+    const Mat<D> Ms = 0.5 * (M + M.transpose());
+    Eigen::SelfAdjointEigenSolver<Mat<D>> eig;
+    eig.computeDirect(Ms, Eigen::EigenvaluesOnly);
+    out.lambda_min[i] = eig.eigenvalues()[0];
+    if (out.div_r[i] >= prm.div_r_threshold && out.lambda_min[i] > prm.lambda_threshold) {
+      out.cls[i] = SurfaceClass::interior;
+      continue;
+    }
+    if (out.lambda_min[i] <= prm.splash_lambda) {
+      out.cls[i] = SurfaceClass::splash;
+      continue;
+    }
+    const Vec<D> Lg = Ms.ldlt().solve(gC);
+    const Real nrm = Lg.norm();
+    if (!(nrm > 0.0)) {  // a symmetric neighbourhood: no preferred direction, nothing to scan against
+      out.cls[i] = SurfaceClass::interior;
+      continue;
+    }
+    const Vec<D> n = -Lg / nrm;
+    bool hidden = false;
+    fluid_cells.visit(cell_a, [&](Index b) {
+      if (hidden || b == a || f.phase[b] != 0) return;
+      const Vec<D> r_ba = f.x[b] - x_a;
+      if (r_ba.squaredNorm() < r2_max) hidden = detail::hides<D>(r_ba, n, h);
+    });
+    out.cls[i] = hidden ? SurfaceClass::interior : SurfaceClass::surface;
+    if (!hidden) out.normal[i] = n;
+  }
+  if (prm.vicinity_radius <= 0.0) return;
+  // The vicinity of the surface: interior particles whose support the surface cuts see grad C pointing
+  // into the fluid, and an unprojected shift would push them out through the surface (it inflates the
+  // water: shifting_disorder). They take the normal of the nearest surface particle [U].
+  const Real r2_v = prm.vicinity_radius * prm.vicinity_radius;
+  std::vector<Index> nearest(static_cast<std::size_t>(N), -1);
+#pragma omp parallel for schedule(static)
+  for (Index a = 0; a < N; ++a) {
+    if (out.cls[static_cast<std::size_t>(a)] != SurfaceClass::interior) continue;
+    Real best = r2_v;
+    fluid_cells.visit(fluid_cells.key(a), [&](Index b) {
+      if (b >= N || out.cls[static_cast<std::size_t>(b)] != SurfaceClass::surface) return;
+      const Real r2 = (f.x[b] - f.x[a]).squaredNorm();
+      if (r2 < best) best = r2, nearest[static_cast<std::size_t>(a)] = b;
+    });
+  }
+  for (Index a = 0; a < N; ++a) {
+    const Index b = nearest[static_cast<std::size_t>(a)];
+    if (b < 0) continue;
+    out.cls[static_cast<std::size_t>(a)] = SurfaceClass::near_surface;
+    out.normal[static_cast<std::size_t>(a)] = out.normal[static_cast<std::size_t>(b)];
+  }
+}
+
+}  // namespace sph::physics

@@ -1,0 +1,124 @@
+//! \file shifting.hpp
+//! \brief Multiphase particle shifting (method.md §7.1-7.2; seed Eqs. 14-15; Mokos et al. 2017,
+//! Khayyer, Gotoh, Shimizu 2019), applied once per step after the corrector:
+//!   delta r'_a = -A_s h U dt grad C_a  (U = |u|_max of all fluid particles, the seed; or |u_a|),
+//!   step 1, heavy phase (air ignored, grad C over water + walls, free_surface.hpp):
+//!     splash: 0;  surface and near_surface: (I - n n) delta r'_a;  interior: delta r'_a;
+//!   step 2, light phases: delta r'_a with grad C over ALL fluid particles (water at its shifted
+//!     positions) + walls, no projection.
+//! Each |delta r_a| is capped at max_shift_over_dx * dx [U, method.md §7.1]. The seed mentions no
+//! correction of u, rho after the shift; with mass_consistent the water density follows the volume
+//! change of the shift, rho_a *= 1 - div(delta r)_a [U] (no Taylor correction of u). Within a step all shifts of a phase are computed
+//! from the same positions, then applied (independent of the thread count).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "physics/free_surface.hpp"
+
+namespace sph::physics {
+
+struct ShiftingParams {
+  Real A_s = 2.0;             //!< seed Eq. 14
+  bool local_speed = false;   //!< false: the seed's global |u|_max; true: the local |u_a| (Mokos, DualSPHysics)
+  Real max_shift = 0;         //!< cap on |delta r| [m]
+  bool mass_consistent = false;  //!< water: rho_a *= 1 - div(delta r)_a after the shift (see shift_particles)
+};
+
+//! Shifts the fluid particle positions in place. `surface` must hold the detection of the current
+//! positions (detect_free_surface); `shift` is scratch. Returns the largest |delta r| applied [m].
+template <int D>
+Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells, const CellList<D>& wall_cells,
+                     const kernels::Gaussian<D>& W, const ShiftingParams& prm, Real dt, const SurfaceField<D>& surface,
+                     std::vector<Vec<D>>& shift, std::vector<Vec<D>>& shift_heavy, std::vector<Real>& div_scratch) {
+  const Index N = f.n_local;
+  Real u2_max = 0.0;
+  for (Index a = 0; a < N; ++a) u2_max = std::max(u2_max, f.u[a].squaredNorm());
+  const Real U_max = std::sqrt(u2_max), h = W.h(), r2_max = W.support_radius() * W.support_radius(), V_w = w.volume;
+  auto scaled = [&](Index a, const Vec<D>& grad_C) {
+    const Real U = prm.local_speed ? f.u[a].norm() : U_max;
+    Vec<D> d = (-prm.A_s * h * U * dt) * grad_C;
+    const Real n = d.norm();
+    if (n > prm.max_shift) d *= prm.max_shift / n;
+    return d;
+  };
+  shift.assign(static_cast<std::size_t>(N), Vec<D>::Zero());
+  // step 1: the heavy phase, from the detection's grad C (water + walls)
+#pragma omp parallel for schedule(static)
+  for (Index a = 0; a < N; ++a) {
+    const std::size_t i = static_cast<std::size_t>(a);
+    const SurfaceClass k = surface.cls[i];
+    if (k == SurfaceClass::not_heavy || k == SurfaceClass::splash) continue;
+    Vec<D> d = scaled(a, surface.grad_C[i]);
+    if (k == SurfaceClass::surface || k == SurfaceClass::near_surface) d -= surface.normal[i].dot(d) * surface.normal[i];
+    shift[i] = d;
+  }
+  Real moved = 0.0;
+  for (Index a = 0; a < N; ++a) {
+    f.x[a] += shift[static_cast<std::size_t>(a)];
+    moved = std::max(moved, shift[static_cast<std::size_t>(a)].norm());
+  }
+  if (prm.mass_consistent) shift_heavy = shift;  // step 1's shifts (light phases: zero)
+  // step 2: the light phases, grad C over all fluid particles (water already shifted) and walls
+#pragma omp parallel for schedule(static)
+  for (Index a = 0; a < N; ++a) {
+    const std::size_t i = static_cast<std::size_t>(a);
+    shift[i].setZero();
+    if (f.phase[a] == 0) continue;
+    const Vec<D> x_a = f.x[a];
+    const long cell_a = fluid_cells.key(a);
+    Vec<D> gC = Vec<D>::Zero();
+    auto add = [&](const Vec<D>& x_b, Real V_b) {
+      const Vec<D> r_ab = x_a - x_b;
+      const Real r2 = r_ab.squaredNorm();
+      if (r2 >= r2_max || r2 == 0.0) return;
+      gC += (V_b * W.grad_factor(std::sqrt(r2))) * r_ab;
+    };
+    fluid_cells.visit(cell_a, [&](Index b) {
+      if (b != a) add(f.x[b], f.m[b] / f.rho[b]);
+    });
+    if (w.size() > 0) wall_cells.visit(cell_a, [&](Index b) { add(w.x[b], V_w); });
+    shift[i] = scaled(a, gC);
+  }
+  for (Index a = 0; a < N; ++a) {
+    f.x[a] += shift[static_cast<std::size_t>(a)];
+    moved = std::max(moved, shift[static_cast<std::size_t>(a)].norm());
+  }
+  if (prm.mass_consistent) {
+    // Mass rides on the particles: a shift that spreads water particles (div delta r > 0) must lower their
+    // density, or the water's volume sum m/rho drifts away from the area its particles cover (study
+    // shifting_disorder). Heavy phase only, with air ignored as in step 1 (applied to air as well, it fed
+    // back through the air pressure and blew air particles out of the hydrostatic tank):
+    // div(delta r)_a = sum_b V_b (delta r_b - delta r_a) . grad_a W_ab over water (+ walls, delta r = 0).
+    std::vector<Real>& div = div_scratch;
+    div.assign(static_cast<std::size_t>(N), 0.0);
+#pragma omp parallel for schedule(static)
+    for (Index a = 0; a < N; ++a) {
+      if (f.phase[a] != 0) continue;
+      const Vec<D> x_a = f.x[a], d_a = shift_heavy[static_cast<std::size_t>(a)];
+      const long cell_a = fluid_cells.key(a);
+      Real s = 0.0;
+      fluid_cells.visit(cell_a, [&](Index b) {
+        if (b == a || b >= N || f.phase[b] != 0) return;
+        const Vec<D> r_ab = x_a - f.x[b];
+        const Real r2 = r_ab.squaredNorm();
+        if (r2 >= r2_max || r2 == 0.0) return;
+        s += (f.m[b] / f.rho[b]) * W.grad_factor(std::sqrt(r2)) * (shift_heavy[static_cast<std::size_t>(b)] - d_a).dot(r_ab);
+      });
+      if (w.size() > 0)
+        wall_cells.visit(cell_a, [&](Index b) {
+          const Vec<D> r_ab = x_a - w.x[b];
+          const Real r2 = r_ab.squaredNorm();
+          if (r2 >= r2_max || r2 == 0.0) return;
+          s -= V_w * W.grad_factor(std::sqrt(r2)) * d_a.dot(r_ab);
+        });
+      div[static_cast<std::size_t>(a)] = s;
+    }
+    for (Index a = 0; a < N; ++a) f.rho[a] *= 1.0 - div[static_cast<std::size_t>(a)];
+  }
+  return moved;
+}
+
+}  // namespace sph::physics

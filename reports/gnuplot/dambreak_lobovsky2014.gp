@@ -16,3 +16,13 @@ set xrange [2.0:4.0]
 set yrange [-0.5:6]
 set label 1 'raw samples above 6 clipped (see metrics table)' at graph 0.98, graph 0.6 right font ",7"
 replot
+# issue 5: with and without shifting
+if (system('test -f '.dir.'/sim_sensor1_noshift.dat && echo y') eq 'y') {
+  set output dir.'/pressure_shifting.pdf'
+  unset label 1
+  set xrange [2.0:4.0]
+  set yrange [-0.5:6]
+  plot dir.'/sim_sensor1.dat' u 1:2 w l ls 1 lw 0.6 t 'multiphase shifting (the case)', \
+       dir.'/sim_sensor1_noshift.dat' u 1:2 w l ls 5 lw 0.6 t 'no shifting', \
+       dir.'/exp_sensor1.dat' u 1:2 w lp ls 2 t 'Lobovsky et al. 2014, sensor 1'
+}

@@ -36,11 +36,26 @@ struct Metrics {
   double p_peak = NAN, t_p = NAN;  // centre pressure [Pa]
   double air_speed = NAN;      // max air speed before contact [m/s]
   double wall = NAN;
+  double F_noise = NAN, p_noise = NAN;  // RMS of the signal minus its box average over noise_width, t >= t0 [N], [Pa]
 };
+
+//! RMS over x >= x0 of y - box_average(y, width) (nan as zero): the content faster than 1/width.
+double noise_rms(const validate::Curve& c, double x0, double width) {
+  const validate::Curve smooth = validate::box_average(c, width);
+  double s2 = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < c.x.size(); ++k) {
+    if (c.x[k] < x0) continue;
+    const double y = std::isnan(c.y[k]) ? 0.0 : c.y[k];
+    s2 += (y - smooth.y[k]) * (y - smooth.y[k]);
+    ++n;
+  }
+  return n > 0 ? std::sqrt(s2 / n) : NAN;
+}
 
 //! Runs (or reuses) one configuration and measures it.
 Metrics run_and_measure(const std::string& case_file, const std::vector<std::string>& overrides, const fs::path& out,
-                        int threads) {
+                        int threads, double noise_width) {
   run::CaseSpec spec = run::load_case(case_file, overrides);
   // the builder places water and plate on the particle lattice: water surface and plate bottom at
   const Real dx = spec.run.dx;
@@ -115,6 +130,13 @@ Metrics run_and_measure(const std::string& case_file, const std::vector<std::str
     for (const auto& r : diag.rows)
       if (r[static_cast<std::size_t>(c_dt)] < m.t0) m.air_speed = std::max(m.air_speed, r[static_cast<std::size_t>(c_ua)]);
   }
+  {
+    validate::Curve F, p;
+    for (const auto& r : bodies.rows) F.x.push_back(r[c_t]), F.y.push_back(r[c_F]);
+    for (const auto& r : probes.rows) p.x.push_back(r[c_pt]), p.y.push_back(r[c_pc]);
+    m.F_noise = noise_rms(F, m.t0, noise_width);
+    m.p_noise = noise_rms(p, m.t0, noise_width);
+  }
   // the series with the impact-time origin, for the figures
   std::ofstream s(out / "series.dat");
   s << "# flat plate " << spec.id << ", dx = " << dx << " m, impact at t0 = " << m.t0 << " s (raw), git " << kGitSha
@@ -130,11 +152,12 @@ Metrics run_and_measure(const std::string& case_file, const std::vector<std::str
 
 void write_metrics_header(std::ofstream& o, const std::string& what) {
   o << "# slamsph flat-plate study: " << what << ", git " << kGitSha << "\n"
-    << "# run l[m] dx[m] F_peak[N] t_F-t0[s] impulse[N s] fwhm[s] rise_10_90[s] p_peak[Pa] t_p-t0[s] air_speed_before_contact[m/s] t0[s]\n";
+    << "# run l[m] dx[m] F_peak[N] t_F-t0[s] impulse[N s] fwhm[s] rise_10_90[s] p_peak[Pa] t_p-t0[s] air_speed_before_contact[m/s] t0[s]"
+       " F_noise[N] p_noise[Pa] (noise: RMS after t0 of the signal minus its box average over [shifting_effect] noise_width)\n";
 }
 void write_metrics(std::ofstream& o, const std::string& run, double l, double dx, const Metrics& m) {
   o << run << " " << l << " " << dx << " " << m.F_peak << " " << m.t_F - m.t0 << " " << m.impulse << " " << m.fwhm << " "
-    << m.rise << " " << m.p_peak << " " << m.t_p - m.t0 << " " << m.air_speed << " " << m.t0 << "\n";
+    << m.rise << " " << m.p_peak << " " << m.t_p - m.t0 << " " << m.air_speed << " " << m.t0 << " " << m.F_noise << " " << m.p_noise << "\n";
 }
 
 //! Generalised Richardson for a non-constant refinement ratio (Celik et al. 2008), finest three levels.
@@ -184,6 +207,11 @@ int run_flat_plate_study(const Args& args) {
   const std::vector<double> ladder = tr.reals("ladder", std::nullopt, 3, 1e-5, 1);
   top.table("lengths", true);  // [lengths] and [noair] are read directly below; mark them as known
   top.table("noair", true);
+  top.table("shifting_effect", true);
+  std::vector<std::string> shift_off;
+  for (const auto& n : *study["shifting_effect"]["overrides"].as_array()) shift_off.push_back(n.value<std::string>().value());
+  const double noise_width = study["shifting_effect"]["noise_width"].value<double>().value_or(0.0);
+  if (!(noise_width > 0)) throw InputError("study.toml: shifting_effect.noise_width must be a time > 0 [s]");
   std::vector<double> lengths;
   for (const auto& n : *study["lengths"]["l"].as_array()) lengths.push_back(n.value<double>().value());
   std::vector<std::string> noair;
@@ -223,8 +251,8 @@ int run_flat_plate_study(const Args& args) {
   auto run_dir = [&](bool with_air, double l, double h) {
     return fs::path(out) / ((with_air ? "air" : "noair") + std::string("_l") + harness::fmt(l, 4) + "_dx" + harness::fmt(h, 4));
   };
-  const Metrics air = run_and_measure(case_file, {set_dx(dx)}, run_dir(true, l0, dx), threads);
-  const Metrics dry = run_and_measure(case_file, with({set_dx(dx)}, noair), run_dir(false, l0, dx), threads);
+  const Metrics air = run_and_measure(case_file, {set_dx(dx)}, run_dir(true, l0, dx), threads, noise_width);
+  const Metrics dry = run_and_measure(case_file, with({set_dx(dx)}, noair), run_dir(false, l0, dx), threads, noise_width);
   write_metrics(mt, "air", l0, dx, air);
   write_metrics(mt, "noair", l0, dx, dry);
   log.at_least("peak force without air / with air", dry.F_peak / air.F_peak, 1.0, ck.string("air_lowers_peak_force", std::nullopt));
@@ -237,8 +265,8 @@ int run_flat_plate_study(const Args& args) {
   write_metrics_header(lt, "plate lengths at dx = " + harness::fmt(length_dx));
   std::vector<double> F_air, F_dry, reduction;
   for (double l : lengths) {
-    const Metrics a = run_and_measure(case_file, {set_dx(length_dx), set_l(l)}, run_dir(true, l, length_dx), threads);
-    const Metrics d = run_and_measure(case_file, with({set_dx(length_dx), set_l(l)}, noair), run_dir(false, l, length_dx), threads);
+    const Metrics a = run_and_measure(case_file, {set_dx(length_dx), set_l(l)}, run_dir(true, l, length_dx), threads, noise_width);
+    const Metrics d = run_and_measure(case_file, with({set_dx(length_dx), set_l(l)}, noair), run_dir(false, l, length_dx), threads, noise_width);
     write_metrics(lt, "air", l, length_dx, a);
     write_metrics(lt, "noair", l, length_dx, d);
     F_air.push_back(a.F_peak);
@@ -261,7 +289,7 @@ int run_flat_plate_study(const Args& args) {
   write_metrics_header(gt, "resolution ladder with air");
   std::vector<double> Fp, Pp, Im;
   for (double h : ladder) {
-    const Metrics m = run_and_measure(case_file, {set_dx(h)}, run_dir(true, l0, h), threads);
+    const Metrics m = run_and_measure(case_file, {set_dx(h)}, run_dir(true, l0, h), threads, noise_width);
     write_metrics(gt, "air", l0, h, m);
     Fp.push_back(m.F_peak);
     Pp.push_back(m.p_peak);
@@ -276,6 +304,26 @@ int run_flat_plate_study(const Args& args) {
             << harness::fmt(p, 3) << " & " << harness::fmt(100 * g, 3) << "\\,\\%\\\\\n";
   }
   gci_out << "\\hline\\end{tabular}\n";
+  // 4. what the particle shifting changes (issue 5): the air run at the tier's dx without it (reported)
+  {
+    const Metrics off = run_and_measure(case_file, with({set_dx(dx)}, shift_off), fs::path(out) / ("air_noshift_dx" + harness::fmt(dx, 4)),
+                                        threads, noise_width);
+    std::ofstream st(fs::path(out) / "shifting.dat");
+    write_metrics_header(st, "air, with (the case) and without particle shifting, tier " + tier);
+    write_metrics(st, "shifting", l0, dx, air);
+    write_metrics(st, "no_shifting", l0, dx, off);
+    std::ofstream tex(fs::path(out) / "shifting.tex");
+    auto row = [&](const std::string& name, const Metrics& m) {
+      tex << name << " & " << harness::fmt(m.F_peak / 1e3, 4) << " & " << harness::fmt(1e3 * (m.t_F - m.t0), 3) << " & "
+          << harness::fmt(m.impulse, 4) << " & " << harness::fmt(m.F_noise / 1e3, 3) << " & " << harness::fmt(m.p_peak / 1e6, 4) << " & "
+          << harness::fmt(m.p_noise / 1e3, 3) << "\\\n";
+    };
+    tex << "\begin{tabular}{lrrrrrr}\toprule run & $F_{peak}$ [kN/m] & $t_F - t_0$ [ms] & impulse [N\,s/m] & $F$ noise [kN/m] & "
+           "$p_{peak}$ [MPa] & $p$ noise [kPa]\\\midrule\n";
+    row("multiphase shifting (the case)", air);
+    row("no shifting", off);
+    tex << "\bottomrule\end{tabular}\n";
+  }
   top.finish();
   std::cout << "flat-plate-study " << base.id << ": " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";
   return log.failures() > 0 ? 1 : 0;

@@ -3,7 +3,8 @@
 //! validation case DIR/case.toml through run::run_case at the tier's overrides (DIR/checks.toml
 //! [tiers.<tier>] set), reusing OUT/run when its run.json says "completed" with the same config_hash;
 //! then scales the curves (T = t sqrt(f g / L), P = p / (rho0 g L), Z = x / L), writes sim_/exp_<series>.dat,
-//! evaluates the [[check]] metrics (validate_data.hpp) into check records (suite = case id).
+//! evaluates the [[check]] metrics (validate_data.hpp) into check records (suite = case id), and runs the
+//! [[compare]] variants (validate_compare.hpp).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/validate_compare.hpp"
 #include "app/validate_data.hpp"
 #include "core/error.hpp"
 #include "harness/checks.hpp"
@@ -155,25 +157,11 @@ int run_validate_case(const Args& args) {
   // ---- the run, cached ----
   fs::create_directories(out);
   const fs::path run_dir = fs::path(out) / "run";
-  const std::string hash = io::fnv1a_hex(run::resolved_text(spec));
-  const std::string cached = run::cached_run_status(run_dir.string(), hash);
-  const bool reused = !cached.empty();
-  bool ran_ok = cached != "failed";
-  std::string run_message;
-  if (reused) {
-    std::cout << "validate-case " << spec.id << ": reusing " << run_dir.string() << " (" << cached << ", config_hash " << hash << ")\n";
-    if (!ran_ok) run_message = json_field(slurp(run_dir / "run.json"), "message");
-  } else {
-    fs::remove_all(run_dir);
-    opt.out_dir = run_dir.string();
-    try {
-      run::run_case(spec, opt);
-    } catch (const RunError& e) {
-      ran_ok = false;
-      run_message = e.what();
-      std::cerr << "validate-case " << spec.id << ": run failed: " << e.what() << "\n";
-    }
-  }
+  const validate::CachedRun main_run = validate::run_cached(spec, run_dir, opt);
+  const std::string& hash = main_run.hash;
+  const bool reused = main_run.reused;
+  const bool ran_ok = main_run.ok;
+  const std::string run_message = reused && !ran_ok ? json_field(slurp(run_dir / "run.json"), "message") : main_run.message;
   // a failed run still has its probes and snapshots up to the failure: the metrics are evaluated on
   // them, and a window the run did not reach fails (below)
   log.holds("run completed", ran_ok, ran_ok ? "the case ran to t_end (" + std::string(reused ? "cached run" : "fresh run") + ")"
@@ -218,6 +206,15 @@ int run_validate_case(const Args& args) {
                 "case " + spec.id + ", experiment (overlay, not checked), from " + s.overlays[k], o.header, o.x_name + " " + o.y_name);
     }
     series[s.name] = std::move(s);
+  }
+
+  // ---- [[compare]]: what a numerical option changes (measured, not checked) ----
+  {
+    std::map<std::string, validate::ScaledProbe> probes;
+    for (const auto& [n, s] : series)
+      if (s.kind == "probe") probes[n] = validate::ScaledProbe{s.source, s.sim};
+    validate::compare_variants(top.tables("compare"), (fs::path(dir) / "case.toml").string(), overrides, probes, t_scale, p_scale,
+                               out, opt);
   }
 
   // ---- metrics and checks ----

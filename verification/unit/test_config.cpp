@@ -82,12 +82,25 @@ BOOST_AUTO_TEST_CASE(one_rule_each) {
       {"dimension out of range", "case.dimension=4", "case.dimension"},
       {"domain max <= min", "domain.max=[-0.2, 0.4]", "domain.max"},
       {"gravity of the wrong size", "gravity.g=[0.0]", "gravity.g"},
+      {"unknown shifting model", "shifting.model=\"fickian\"", "shifting.model"},
+      {"negative shift cap", "shifting.max_shift_over_dx=-0.1", "shifting.max_shift_over_dx"},
+      {"unknown shifting density", "shifting.density=\"taylor\"", "shifting.density"},
+      {"unknown shifting velocity", "shifting.velocity=\"mean\"", "shifting.velocity"},
+      {"splash above the candidate screen", "free_surface.splash_lambda=0.9", "free_surface.splash_lambda"},
   };
   for (const auto& r : rules) {
     const std::string msg = rejection(kValid, {r.set});
     SPH_CHECK(log().holds("rejects " + r.what + " (--set " + r.set + ") naming " + r.key,
                           !msg.empty() && msg.find(r.key) != std::string::npos,
                           "issue 7: bad input gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
+  }
+  {
+    const std::vector<std::string> one_d{"case.dimension=1", "domain.min=[-0.1]", "domain.max=[0.3]", "probe.p.position=[0.1]"};
+    std::vector<std::string> shifted = one_d;
+    shifted.push_back("shifting.model=\"multiphase\"");
+    const std::string ok = rejection(kValid, one_d), msg = rejection(kValid, shifted);
+    SPH_CHECK(log().holds("rejects shifting in 1D naming shifting.model", ok.empty() && msg.find("shifting.model") != std::string::npos,
+                          "the free-surface detection is 2D/3D only; the 1D case itself must parse (got: " + (ok.empty() ? msg : ok) + ")"));
   }
   const std::string no_phase = rejection(R"([case]
 id = "t"

@@ -316,13 +316,13 @@ int run_flat_plate_study(const Args& args) {
     auto row = [&](const std::string& name, const Metrics& m) {
       tex << name << " & " << harness::fmt(m.F_peak / 1e3, 4) << " & " << harness::fmt(1e3 * (m.t_F - m.t0), 3) << " & "
           << harness::fmt(m.impulse, 4) << " & " << harness::fmt(m.F_noise / 1e3, 3) << " & " << harness::fmt(m.p_peak / 1e6, 4) << " & "
-          << harness::fmt(m.p_noise / 1e3, 3) << "\\\n";
+          << harness::fmt(m.p_noise / 1e3, 3) << "\\\\\n";
     };
-    tex << "\begin{tabular}{lrrrrrr}\toprule run & $F_{peak}$ [kN/m] & $t_F - t_0$ [ms] & impulse [N\,s/m] & $F$ noise [kN/m] & "
-           "$p_{peak}$ [MPa] & $p$ noise [kPa]\\\midrule\n";
+    tex << "\\begin{tabular}{lrrrrrr}\\toprule run & $F_{peak}$ [kN/m] & $t_F - t_0$ [ms] & impulse [N\\,s/m] & $F$ noise [kN/m] & "
+           "$p_{peak}$ [MPa] & $p$ noise [kPa]\\\\\\midrule\n";
     row("multiphase shifting (the case)", air);
     row("no shifting", off);
-    tex << "\bottomrule\end{tabular}\n";
+    tex << "\\bottomrule\\end{tabular}\n";
   }
   top.finish();
   std::cout << "flat-plate-study " << base.id << ": " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";

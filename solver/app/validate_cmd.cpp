@@ -151,6 +151,13 @@ int run_validate_case(const Args& args) {
     s.finish();
   }
   const run::CaseSpec spec = run::load_case((fs::path(dir) / "case.toml").string(), overrides);
+  for (const toml::table* st : top.tables("series")) {  // unreadable data files stop before the run (exit 2)
+    std::vector<std::string> files = strings(*st, "overlays", "series");
+    if (auto d = (*st)["data"].value<std::string>()) files.push_back(*d);
+    for (const auto& f : files)
+      if (!std::ifstream(f)) throw InputError("series \"" + (*st)["name"].value_or(std::string("?")) + "\": data file " + f +
+                                              " cannot be read (paths are relative to the repository root, where make validate runs)");
+  }
   harness::CheckLog log(spec.id);
   if (const char* cd = std::getenv("SLAMSPH_CHECK_DIR")) fs::remove(fs::path(cd) / (spec.id + ".tsv"));  // fresh records
 

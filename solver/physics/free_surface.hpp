@@ -134,14 +134,13 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
   // water: shifting_disorder). They take the normal of the nearest surface particle [U].
   const Real r2_v = prm.vicinity_radius * prm.vicinity_radius;
   std::vector<Index> nearest(static_cast<std::size_t>(N), -1);
-#pragma omp parallel for schedule(static)
-  for (Index a = 0; a < N; ++a) {
-    if (out.cls[static_cast<std::size_t>(a)] != SurfaceClass::interior) continue;
-    Real best = r2_v;
-    fluid_cells.visit(fluid_cells.key(a), [&](Index b) {
-      if (b >= N || out.cls[static_cast<std::size_t>(b)] != SurfaceClass::surface) return;
-      const Real r2 = (f.x[b] - f.x[a]).squaredNorm();
-      if (r2 < best) best = r2, nearest[static_cast<std::size_t>(a)] = b;
+  std::vector<Real> best(static_cast<std::size_t>(N), r2_v);
+  for (Index s = 0; s < N; ++s) {  // serial over the (few) surface particles, scattering to their neighbours
+    if (out.cls[static_cast<std::size_t>(s)] != SurfaceClass::surface) continue;
+    fluid_cells.visit(fluid_cells.key(s), [&](Index b) {
+      if (b >= N || out.cls[static_cast<std::size_t>(b)] != SurfaceClass::interior) return;
+      const Real r2 = (f.x[b] - f.x[s]).squaredNorm();
+      if (r2 < best[static_cast<std::size_t>(b)]) best[static_cast<std::size_t>(b)] = r2, nearest[static_cast<std::size_t>(b)] = s;
     });
   }
   for (Index a = 0; a < N; ++a) {

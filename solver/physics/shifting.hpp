@@ -25,6 +25,7 @@ struct ShiftingParams {
   bool local_speed = false;   //!< false: the seed's global |u|_max; true: the local |u_a| (Mokos, DualSPHysics)
   Real max_shift = 0;         //!< cap on |delta r| [m]
   bool mass_consistent = false;  //!< water: rho_a *= 1 - div(delta r)_a after the shift (see shift_particles)
+  Real rho0_heavy = 1000;        //!< reference density of the heavy phase [kg/m^3] (volumes of the div sum)
 };
 
 //! Shifts the fluid particle positions in place. `surface` must hold the detection of the current
@@ -60,15 +61,45 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
     f.x[a] += shift[static_cast<std::size_t>(a)];
     moved = std::max(moved, shift[static_cast<std::size_t>(a)].norm());
   }
+  // step 2, one sweep: the light phases' shift (grad C over all fluid particles, water already shifted, and
+  // walls) and, with mass_consistent, the water's div(delta r) (below)
+  std::vector<Real>& div = div_scratch;
+  div.assign(static_cast<std::size_t>(N), 0.0);
   if (prm.mass_consistent) shift_heavy = shift;  // step 1's shifts (light phases: zero)
-  // step 2: the light phases, grad C over all fluid particles (water already shifted) and walls
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {
     const std::size_t i = static_cast<std::size_t>(a);
-    shift[i].setZero();
-    if (f.phase[a] == 0) continue;
     const Vec<D> x_a = f.x[a];
     const long cell_a = fluid_cells.key(a);
+    if (f.phase[a] == 0) {
+      shift[i].setZero();
+      if (!prm.mass_consistent) continue;
+      // Mass rides on the particles: a shift that spreads water particles (div delta r > 0) must lower
+      // their density, or the water's volume sum m/rho drifts from the area its particles cover (study
+      // shifting_disorder). Water only, air ignored as in step 1 (applied to air too, it fed back through
+      // the air pressure and blew air out of the hydrostatic tank):
+      // div(delta r)_a = sum_b V_b (delta r_b - delta r_a) . grad_a W_ab over water (+ walls, delta r = 0),
+      // with reference volumes V_b = m_b / rho0 (with m_b / rho_b a particle whose density had fallen
+      // weighed more and pulled its neighbours down in turn: a runaway to negative densities).
+      const Vec<D> d_a = shift_heavy[i];
+      Real s = 0.0;
+      fluid_cells.visit(cell_a, [&](Index b) {
+        if (b == a || b >= N || f.phase[b] != 0) return;
+        const Vec<D> r_ab = x_a - f.x[b];
+        const Real r2 = r_ab.squaredNorm();
+        if (r2 >= r2_max || r2 == 0.0) return;
+        s += (f.m[b] / prm.rho0_heavy) * W.grad_factor(std::sqrt(r2)) * (shift_heavy[static_cast<std::size_t>(b)] - d_a).dot(r_ab);
+      });
+      if (w.size() > 0)
+        wall_cells.visit(cell_a, [&](Index b) {
+          const Vec<D> r_ab = x_a - w.x[b];
+          const Real r2 = r_ab.squaredNorm();
+          if (r2 >= r2_max || r2 == 0.0) return;
+          s -= V_w * W.grad_factor(std::sqrt(r2)) * d_a.dot(r_ab);
+        });
+      div[i] = s;
+      continue;
+    }
     Vec<D> gC = Vec<D>::Zero();
     auto add = [&](const Vec<D>& x_b, Real V_b) {
       const Vec<D> r_ab = x_a - x_b;
@@ -85,38 +116,7 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
   for (Index a = 0; a < N; ++a) {
     f.x[a] += shift[static_cast<std::size_t>(a)];
     moved = std::max(moved, shift[static_cast<std::size_t>(a)].norm());
-  }
-  if (prm.mass_consistent) {
-    // Mass rides on the particles: a shift that spreads water particles (div delta r > 0) must lower their
-    // density, or the water's volume sum m/rho drifts away from the area its particles cover (study
-    // shifting_disorder). Heavy phase only, with air ignored as in step 1 (applied to air as well, it fed
-    // back through the air pressure and blew air particles out of the hydrostatic tank):
-    // div(delta r)_a = sum_b V_b (delta r_b - delta r_a) . grad_a W_ab over water (+ walls, delta r = 0).
-    std::vector<Real>& div = div_scratch;
-    div.assign(static_cast<std::size_t>(N), 0.0);
-#pragma omp parallel for schedule(static)
-    for (Index a = 0; a < N; ++a) {
-      if (f.phase[a] != 0) continue;
-      const Vec<D> x_a = f.x[a], d_a = shift_heavy[static_cast<std::size_t>(a)];
-      const long cell_a = fluid_cells.key(a);
-      Real s = 0.0;
-      fluid_cells.visit(cell_a, [&](Index b) {
-        if (b == a || b >= N || f.phase[b] != 0) return;
-        const Vec<D> r_ab = x_a - f.x[b];
-        const Real r2 = r_ab.squaredNorm();
-        if (r2 >= r2_max || r2 == 0.0) return;
-        s += (f.m[b] / f.rho[b]) * W.grad_factor(std::sqrt(r2)) * (shift_heavy[static_cast<std::size_t>(b)] - d_a).dot(r_ab);
-      });
-      if (w.size() > 0)
-        wall_cells.visit(cell_a, [&](Index b) {
-          const Vec<D> r_ab = x_a - w.x[b];
-          const Real r2 = r_ab.squaredNorm();
-          if (r2 >= r2_max || r2 == 0.0) return;
-          s -= V_w * W.grad_factor(std::sqrt(r2)) * d_a.dot(r_ab);
-        });
-      div[static_cast<std::size_t>(a)] = s;
-    }
-    for (Index a = 0; a < N; ++a) f.rho[a] *= 1.0 - div[static_cast<std::size_t>(a)];
+    if (prm.mass_consistent) f.rho[a] *= 1.0 - div[static_cast<std::size_t>(a)];
   }
   return moved;
 }

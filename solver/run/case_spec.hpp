@@ -44,7 +44,10 @@ struct ShiftingSpec {
   //! among all fluid particles: seed Eqs. 14-15). The paper's cases switch it on in their case files.
   std::string model = "none";
   Real coefficient = 2.0;                //!< A_s of seed Eq. 14
-  std::string velocity = "global_max";   //!< "global_max" (seed: |u|_max) or "local" (|u_a|, Mokos 2017) [U]
+  //! "local" (|u_a|, Mokos 2017, DualSPHysics) or "global_max" (the seed's |u|_max) [U]: with global_max the
+  //! flat plate's 300-600 m/s air jets set the shift of every particle (to the cap, each step) and the air
+  //! cushion collapses (README "Choices").
+  std::string velocity = "local";
   Real max_shift_over_dx = 0.1;          //!< cap |delta r| <= this * dx (DualSPHysics practice) [U]
   //! Density after the shift [U]: "none" (the seed mentions no correction) or "mass_consistent"
   //! (water: rho_a *= 1 - div(delta r)_a: the particle keeps its mass, so its density follows its volume).

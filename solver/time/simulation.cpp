@@ -81,6 +81,34 @@ Simulation<D>::Simulation(const run::CaseSpec& spec, Scene<D> scene)
                          " lies outside [domain] (enlarge domain.min/domain.max to hold the walls)");
   update_eos();
   check_health("initial state");
+  if (!bodies_.empty()) {  // a body overlapping a wall (or another body) is bad input, not a failed run
+    rebuild_neighbours();  // sorts particles and walls by cell (the first step's re-sort is then the identity)
+    const std::string overlap = body_wall_overlap();
+    if (!overlap.empty()) throw InputError(overlap + " at t = 0: move the body ([[body]] / [geometry]) clear of the walls");
+  }
+}
+
+template <int D>
+std::string Simulation<D>::body_wall_overlap() const {
+  const Real d2 = 0.25 * spec_.run.dx * spec_.run.dx;  // dummies closer than dx/2: the two solids interpenetrate
+  for (Index i = 0; i < walls_.size(); ++i) {
+    const int k = walls_.body[i];
+    if (k < 0) continue;
+    Index hit = -1;
+    wall_cells_.visit(wall_cells_.key(i), [&](Index j) {
+      if (hit < 0 && walls_.body[j] != k && (walls_.x[j] - walls_.x[i]).squaredNorm() < d2) hit = j;
+    });
+    if (hit < 0) continue;
+    std::ostringstream o;
+    o.precision(6);
+    const int kj = walls_.body[hit];
+    o << "body \"" << spec_.bodies[static_cast<std::size_t>(k)].name << "\" overlaps "
+      << (kj < 0 ? std::string("a wall") : "body \"" + spec_.bodies[static_cast<std::size_t>(kj)].name + "\"") << ": its dummy particle at "
+      << where<D>(walls_.x[i]) << " is " << (walls_.x[hit] - walls_.x[i]).norm() / spec_.run.dx << " dx from the dummy at "
+      << where<D>(walls_.x[hit]) << " (closer than dx/2)";
+    return o.str();
+  }
+  return {};
 }
 
 template <int D>
@@ -287,6 +315,14 @@ void Simulation<D>::step() {
   place_body_dummies();
   timers_.update += seconds_since(t0);
   check_health("after the corrector");
+  if (!bodies_.empty()) {
+    const std::string overlap = body_wall_overlap();
+    if (!overlap.empty()) {
+      std::ostringstream o;
+      o << "a body went into a wall: " << overlap << ", at step " << step_ << ", t = " << t_ << " s";
+      throw RunError(o.str());
+    }
+  }
   if (spec_.shifting.model != "none") {
     t0 = Clock::now();
     apply_shifting();
@@ -316,7 +352,8 @@ void Simulation<D>::apply_shifting() {
   if constexpr (D >= 2) {
     classify_surface();
     const physics::ShiftingParams prm{spec_.shifting.coefficient, spec_.shifting.velocity == "local",
-                                      spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent"};
+                                      spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent",
+                                      spec_.phases[0].rho0};
     last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, shift_, shift_all_, scratch_real_);
     if (prm.mass_consistent) update_eos();
   }

@@ -41,7 +41,8 @@ class Simulation {
   void restore(Fluid<D> fluid, Walls<D> walls, std::vector<RigidBody<D>> bodies, Real t, long step, Real dt);
   bool walls_sorted() const { return walls_sorted_; }
 
-  //! One predictor-corrector step; throws RunError on NaN, a particle leaving the domain or dt < dt_min.
+  //! One predictor-corrector step; throws RunError on NaN, a particle leaving the domain, dt < dt_min or a
+  //! body going into a wall (a body dummy closer than dx/2 to a wall dummy).
   void step();
   //! The time step Eq. 8 would take now (or numerics.dt_fixed), clipped to land on t_end.
   Real next_dt() const;
@@ -77,6 +78,8 @@ class Simulation {
   void place_body_dummies();
   void reduce_body_loads(Real t);
   void check_health(const char* where) const;
+  //! "" or a message naming the first body dummy closer than dx/2 to a dummy of a wall or another body.
+  std::string body_wall_overlap() const;
   void apply_shifting();
   void classify_surface();
 

@@ -27,7 +27,7 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
                        const CellList<D>& wall_cells, const std::vector<eos::Tait>& eos,
                        const kernels::Gaussian<D>& W, const Solver& solver, const WallSolver& wall_solver, const Vec<D>& g,
                        std::vector<Real>& drho, std::vector<Vec<D>>& du, const std::vector<Vec<D>>& body_centres,
-                       std::vector<Vec<D>>& body_force, std::vector<Real>& body_torque) {
+                       std::vector<Vec<D>>& body_force, std::vector<Real>& body_torque, bool well_balanced) {
   const std::size_t n_bodies = body_centres.size();
   const Real h = W.h();
   const Real r2_max = W.support_radius() * W.support_radius();
@@ -47,7 +47,9 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
     const long cell_a = fluid_cells.key(a);
     auto pair = [&](const auto& pair_solver, const Vec<D>& r_ab, Real r, Real inv_r, const riemann::FaceState& L, Real V_b) {
       const riemann::FaceState R{rho_a, u_a.dot(r_ab) * inv_r, p_a, c_a};
-      const riemann::StarState s = pair_solver(L, R, riemann::PairGeometry{h, r});
+      // well-balanced u*: p_L - p_R less its hydrostatic part rho~ g . (r_b - r_a) (numerics.well_balanced)
+      const Real dp_hydro = well_balanced ? -(2.0 * L.rho * rho_a / (L.rho + rho_a)) * g.dot(r_ab) : 0.0;
+      const riemann::StarState s = pair_solver(L, R, riemann::PairGeometry{h, r, dp_hydro});
       const Real F = W.grad_factor(r);  // grad_a W_ab = F r_ab, dW/dr = F r
       sum_rho += (s.u_star - R.u) * F * r * V_b;
       sum_u += (s.p_star * F * V_b) * r_ab;

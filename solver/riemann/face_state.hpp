@@ -17,10 +17,13 @@ struct FaceState {
   Real c;
 };
 
-//! Pair geometry used by the dissipation limiter: smoothing length h and distance r = |r_a - r_b| [m].
+//! Pair geometry used by the dissipation limiter: smoothing length h and distance r = |r_a - r_b| [m];
+//! dp_hydro: the hydrostatic part of p_L - p_R [Pa], removed from the u* of the pressure-based solvers
+//! (numerics.well_balanced; 0: the paper's Eq. 4).
 struct PairGeometry {
   Real h;
   Real r;
+  Real dp_hydro = 0;
 };
 
 //! Star (interface) values: normal velocity u* [m/s] and pressure p* [Pa].

@@ -10,16 +10,16 @@
 namespace sph::riemann {
 
 //! Eq. 4 star velocity (shared by pvrs and pvrs_limited: the paper limits p* only).
-inline Real pvrs_u_star(const FaceState& L, const FaceState& R, Real z_L, Real z_R) {
-  return (z_L * L.u + z_R * R.u + (L.p - R.p)) / (z_L + z_R);
+inline Real pvrs_u_star(const FaceState& L, const FaceState& R, Real z_L, Real z_R, Real dp_hydro = 0) {
+  return (z_L * L.u + z_R * R.u + (L.p - R.p - dp_hydro)) / (z_L + z_R);
 }
 
 struct Pvrs {
   static constexpr const char* kName = "pvrs";
-  StarState operator()(const FaceState& L, const FaceState& R, const PairGeometry&) const {
+  StarState operator()(const FaceState& L, const FaceState& R, const PairGeometry& g) const {
     const Real z_L = L.rho * L.c;
     const Real z_R = R.rho * R.c;
-    const Real u_star = pvrs_u_star(L, R, z_L, z_R);
+    const Real u_star = pvrs_u_star(L, R, z_L, z_R, g.dp_hydro);
     const Real p_star = (z_R * L.p + z_L * R.p + z_L * z_R * (L.u - R.u)) / (z_L + z_R);
     return {u_star, p_star};
   }

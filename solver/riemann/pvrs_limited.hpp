@@ -43,7 +43,7 @@ struct PvrsLimited {
     const Real z_R = R.rho * R.c;
     const Real inv_z = 1.0 / (z_L + z_R);
     const Real du = L.u - R.u;
-    const Real u_star = (z_L * L.u + z_R * R.u + (L.p - R.p)) * inv_z;
+    const Real u_star = (z_L * L.u + z_R * R.u + (L.p - R.p - g.dp_hydro)) * inv_z;
     Real p_star = (z_R * L.p + z_L * R.p) * inv_z;
     if (du > 0.0) {
       const Real sqrt_rho_L = std::sqrt(L.rho), sqrt_rho_R = std::sqrt(R.rho);

@@ -44,6 +44,7 @@ NumericsSpec read_numerics(const toml::table* t) {
   n.riemann.kind = riemann::parse_kind(r.string("riemann", riemann::to_string(n.riemann.kind)), "numerics.riemann");
   n.riemann.limiter_alpha = r.real("limiter_alpha", n.riemann.limiter_alpha, 0.0, 10.0);
   n.wall_riemann = r.choice("wall_riemann", n.wall_riemann, {"pvrs", "same"});
+  n.well_balanced = r.boolean("well_balanced", n.well_balanced);
   n.cfl = r.real("cfl", n.cfl, 0.0, 1.0, true);
   n.pressure_cutoff = eos::parse_pressure_cutoff(r.string("pressure_cutoff", eos::to_string(n.pressure_cutoff)),
                                                  "numerics.pressure_cutoff");
@@ -228,6 +229,7 @@ toml::table to_toml(const CaseSpec& s) {
                                    {"riemann", riemann::to_string(n.riemann.kind)},
                                    {"limiter_alpha", n.riemann.limiter_alpha},
                                    {"wall_riemann", n.wall_riemann},
+                                   {"well_balanced", n.well_balanced},
                                    {"cfl", n.cfl},
                                    {"pressure_cutoff", eos::to_string(n.pressure_cutoff)},
                                    {"dt_fixed", n.dt_fixed},

@@ -30,6 +30,10 @@ struct NumericsSpec {
   //! "pvrs" (the full acoustic dissipation at walls: stops fast, low-density air jets from crossing the
   //! dummy layers, but acts as a wall friction on flows along a wall: it delays a dam-break surge).
   std::string wall_riemann = "same";
+  //! Remove the hydrostatic part rho~ g . (r_b - r_a) of p_L - p_R from u* (Eq. 4) [U]. Without it the u*
+  //! pressure term diffuses density wherever the kernel is truncated (free surface, walls) even at rest:
+  //! the hydrostatic tank gains energy and pressure without bound (verification/long_run).
+  bool well_balanced = false;
   Real cfl = 0.25;                  //!< paper Eq. 8
   eos::PressureCutoff pressure_cutoff = eos::PressureCutoff::both_phases;  //!< method.md §3.1 [U]
   Real dt_fixed = 0;                //!< > 0: fixed time step [s] (temporal-order studies); 0: Eq. 8

@@ -223,10 +223,10 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   riemann::visit(spec_.numerics.riemann, [&](const auto& solver) {
     if (spec_.numerics.wall_riemann == "pvrs")
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, riemann::Pvrs{}, g, drho, du,
-                                 body_centres_, body_force_, body_torque_);
+                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced);
     else
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, solver, g, drho, du,
-                                 body_centres_, body_force_, body_torque_);
+                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced);
   });
   const auto t2 = Clock::now();
   reduce_body_loads(t);

@@ -1,0 +1,134 @@
+//! \file long_run.cpp
+//! \brief Verification study long_run (issue 7, item 5): the 2D hydrostatic water tank over >= 1e5 steps.
+//! Total energy E = sum_a m_a (|u_a|^2 / 2 - g . x_a + e(rho_a)), with the Tait internal energy per unit
+//! mass e(rho) = int_rho0^rho p(r) / r^2 dr (closed form below; p clipped at 0 below rho0 by the cut-off,
+//! so e = 0 there), and the mean bottom-row pressure, sampled every 500 steps. Checks (checks.toml): the
+//! energy change and growth between t_ref and t_end, the drift of the bottom pressure, the final profile.
+//! Each checks.toml [[run]] (overrides on top of [study] set) is run and checked; a run that fails records
+//! the failure (and the checks at the state it reached). Writes history_<run>.dat.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cases/builders.hpp"
+#include "core/error.hpp"
+#include "harness/checks.hpp"
+#include "harness/study_args.hpp"
+#include "io/table_reader.hpp"
+#include "time/simulation.hpp"
+#include "version.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using sph::Real;
+
+//! e(rho) for p = B((rho/rho0)^gamma - 1), B = c0^2 rho0 / gamma, rho >= rho0 (0 below: p clipped to 0).
+Real tait_internal_energy(const sph::run::PhaseSpec& ph, Real rho) {
+  if (rho <= ph.rho0) return 0.0;
+  const Real B = ph.c0 * ph.c0 * ph.rho0 / ph.gamma, g = ph.gamma;
+  return B * ((std::pow(rho, g - 1.0) - std::pow(ph.rho0, g - 1.0)) / ((g - 1.0) * std::pow(ph.rho0, g)) + 1.0 / rho - 1.0 / ph.rho0);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const auto args = sph::harness::parse_study_args(argc, argv, "long_run");
+    sph::io::TableReader top(args.checks, "");
+    sph::io::TableReader study(*top.table("study", true), "study");
+    const std::string case_file = (fs::path(args.case_dir) / study.string("case", std::nullopt)).string();
+    const auto base_sets = study.strings("set", {}, {});
+    const Real t_ref = study.real("t_ref", std::nullopt, 0.0, 1e3);
+    const long min_steps = study.integer("min_steps", std::nullopt, 1, 100000000);
+    study.finish();
+    const toml::table& br = *top.table("bounds", true);
+    const auto b_E = sph::harness::read_bound(br, "bounds", "energy_drift"), b_G = sph::harness::read_bound(br, "bounds", "energy_growth");
+    const auto b_p = sph::harness::read_bound(br, "bounds", "pressure_drift"), b_l2 = sph::harness::read_bound(br, "bounds", "profile_l2");
+    top.finish();
+
+    struct RunDef {
+      std::string name;
+      std::vector<std::string> set;
+    };
+    std::vector<RunDef> runs;
+    for (const toml::table* t : top.tables("run")) {
+      sph::io::TableReader r(*t, "run[" + std::to_string(runs.size()) + "]");
+      runs.push_back({r.string("name", std::nullopt), r.strings("set", {}, {})});
+      r.finish();
+    }
+    sph::harness::CheckLog log("long_run");
+    for (const auto& run : runs) {
+    std::vector<std::string> sets = base_sets;
+    sets.insert(sets.end(), run.set.begin(), run.set.end());
+    const auto spec = sph::run::load_case(case_file, sets);
+    const Real H = spec.geometry["water_depth"].value<double>().value();
+    const Real g = -spec.gravity[1];
+    const sph::eos::Tait eos = spec.eos(0);
+    sph::Simulation<2> sim(spec, sph::cases::build_scene<2>(spec));
+    const auto& ph = spec.phases[0];
+    auto energy = [&] {
+      const auto& f = sim.fluid();
+      Real E = 0;
+      for (sph::Index a = 0; a < f.n_local; ++a)
+        E += f.m[a] * (0.5 * f.u[a].squaredNorm() + g * f.x[a][1] + tait_internal_energy(ph, f.rho[a]));
+      return E;
+    };
+    auto bottom = [&] {
+      const auto& f = sim.fluid();
+      double s = 0, n = 0;
+      for (sph::Index a = 0; a < f.n_local; ++a)
+        if (f.x[a][1] < spec.run.dx) s += f.p[a], n += 1;
+      return s / n;
+    };
+    const Real M = sim.total_mass(), E_scale = 0.5 * M * g * H;
+    std::ofstream hist(fs::path(args.out) / ("history_" + run.name + ".dat"));
+    hist << "# slamsph long_run: " << case_file << " dx = " << spec.run.dx << " m, git " << sph::kGitSha
+         << "\n# step t[s] (E-E0)/(M g H/2)[-] p_bottom/p_bottom(t_ref)[-] max|u|/sqrt(gH)[-]\n";
+    const Real E0 = energy();
+    Real E_ref = NAN, p_ref = NAN;
+    auto umax = [&] {
+      double u = 0;
+      for (const auto& v : sim.fluid().u) u = std::max(u, v.norm());
+      return u / std::sqrt(g * H);
+    };
+    std::string failure;
+    while (sim.time() < spec.run.t_end && failure.empty()) {
+      try {
+        sim.step();
+      } catch (const sph::RunError& e) {
+        failure = e.what();
+        break;
+      }
+      if (std::isnan(E_ref) && sim.time() >= t_ref) {
+        E_ref = energy();
+        p_ref = bottom();
+      }
+      if (sim.step_count() % 500 == 0)
+        hist << sim.step_count() << " " << sim.time() << " " << (energy() - E0) / E_scale << " " << (std::isnan(p_ref) ? NAN : bottom() / p_ref)
+             << " " << umax() << "\n";
+    }
+    const Real E1 = energy(), p1 = bottom();
+    // final profile against the exact compressible hydrostatic profile
+    double num = 0, den = 0;
+    const Real p_scale = eos.hydrostatic_pressure(0.0, H, g);
+    for (sph::Index a = 0; a < sim.fluid().n_local; ++a) {
+      const Real p_ex = eos.hydrostatic_pressure(0.0, H - sim.fluid().x[a][1], g);
+      num += (sim.fluid().p[a] - p_ex) * (sim.fluid().p[a] - p_ex);
+      den += p_scale * p_scale;
+    }
+    const std::string tag = run.name + ": ";
+    log.holds(tag + "run completed", failure.empty(), failure.empty() ? "ran to t_end" : "the run failed: " + failure);
+    log.at_least(tag + "steps run", static_cast<double>(sim.step_count()), static_cast<double>(min_steps), "issue 7: at least 1e5 steps");
+    log.at_most(tag + "|E(t_end) - E(t_ref)| / (M g H / 2)", std::fabs(E1 - E_ref) / E_scale, b_E.max, b_E.why);
+    log.at_most(tag + "(E(t_end) - E(t_ref)) / (M g H / 2)", (E1 - E_ref) / E_scale, b_G.max, b_G.why);
+    log.at_most(tag + "|p_bottom(t_end) / p_bottom(t_ref) - 1|", std::fabs(p1 / p_ref - 1.0), b_p.max, b_p.why);
+    log.at_most(tag + "pressure profile L2 / (rho g H) at t_end", std::sqrt(num / den), b_l2.max, b_l2.why);
+    }
+    std::cout << "long_run: " << log.records().size() - log.failures() << " passed, " << log.failures()
+              << " failed\n";
+    return log.failures() > 0 ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "long_run: " << e.what() << "\n";
+    return 2;
+  }
+}

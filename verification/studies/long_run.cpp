@@ -44,7 +44,6 @@ int main(int argc, char** argv) {
     const toml::table& br = *top.table("bounds", true);
     const auto b_E = sph::harness::read_bound(br, "bounds", "energy_drift"), b_G = sph::harness::read_bound(br, "bounds", "energy_growth");
     const auto b_p = sph::harness::read_bound(br, "bounds", "pressure_drift"), b_l2 = sph::harness::read_bound(br, "bounds", "profile_l2");
-    top.finish();
 
     struct RunDef {
       std::string name;
@@ -56,6 +55,7 @@ int main(int argc, char** argv) {
       runs.push_back({r.string("name", std::nullopt), r.strings("set", {}, {})});
       r.finish();
     }
+    top.finish();
     sph::harness::CheckLog log("long_run");
     for (const auto& run : runs) {
     std::vector<std::string> sets = base_sets;

@@ -318,7 +318,7 @@ int run_flat_plate_study(const Args& args) {
           << harness::fmt(m.impulse, 4) << " & " << harness::fmt(m.F_noise / 1e3, 3) << " & " << harness::fmt(m.p_peak / 1e6, 4) << " & "
           << harness::fmt(m.p_noise / 1e3, 3) << "\\\\\n";
     };
-    tex << "\\begin{tabular}{lrrrrrr}\\toprule run & $F_{peak}$ [kN/m] & $t_F - t_0$ [ms] & impulse [N\\,s/m] & $F$ noise [kN/m] & "
+    tex << "\\begin{tabular}{lrrrrrr}\\toprule run & $F_{peak}$ [kN] & $t_F - t_0$ [ms] & impulse [N\\,s] & $F$ noise [kN] & "
            "$p_{peak}$ [MPa] & $p$ noise [kPa]\\\\\\midrule\n";
     row("multiphase shifting (the case)", air);
     row("no shifting", off);

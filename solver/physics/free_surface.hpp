@@ -49,6 +49,8 @@ struct SurfaceField {
                                //!< that of the nearest surface particle (zero otherwise)
   std::vector<Real> div_r;     //!< div r [-]
   std::vector<Real> lambda_min;//!< smallest eigenvalue of M_a [-]
+  std::vector<Index> nearest;  //!< scratch of the near-surface pass (kept to avoid a per-step allocation)
+  std::vector<Real> nearest_r2;
 };
 
 namespace detail {
@@ -133,8 +135,10 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
   // into the fluid, and an unprojected shift would push them out through the surface (it inflates the
   // water: shifting_disorder). They take the normal of the nearest surface particle [U].
   const Real r2_v = prm.vicinity_radius * prm.vicinity_radius;
-  std::vector<Index> nearest(static_cast<std::size_t>(N), -1);
-  std::vector<Real> best(static_cast<std::size_t>(N), r2_v);
+  std::vector<Index>& nearest = out.nearest;
+  std::vector<Real>& best = out.nearest_r2;
+  nearest.assign(static_cast<std::size_t>(N), -1);
+  best.assign(static_cast<std::size_t>(N), r2_v);
   for (Index s = 0; s < N; ++s) {  // serial over the (few) surface particles, scattering to their neighbours
     if (out.cls[static_cast<std::size_t>(s)] != SurfaceClass::surface) continue;
     fluid_cells.visit(fluid_cells.key(s), [&](Index b) {

@@ -8,7 +8,7 @@
 //! the detected outward normal and the exact one on the true surface (square corners excluded), checked
 //! farther than 3h from any wall dummy; within 3h of a wall that rises above the water the normal leans
 //! away from the wall (the dummies above the surface count in M and grad C): reported, not checked.
-//! Bounds: checks.toml. Writes detection.dat (one line per shape and jitter) and shape_*.dat files.
+//! Bounds: checks.toml. Writes detection.dat and detection.tex (one line per shape and jitter) and shape_*.dat.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -260,36 +260,27 @@ int main(int argc, char** argv) {
         log.holds(tag + "isolated particle classed splash", sc.splash_ok == sc.splash_total,
                   "method.md §7.2: an isolated particle (no neighbour, lambda_min = 0) is in the splash set A_1 (not shifted)");
     };
+    std::ofstream tex(fs::path(args.out) / "detection.tex");
+    tex << "\\begin{tabular}{lrrrrrrr}\\toprule shape & jitter [$\\Delta x$] & particles & precision & recall & "
+           "normal RMS [$^\\circ$] & normal max [$^\\circ$] & near-wall RMS [$^\\circ$]\\\\\\midrule\n";
     for (std::size_t e = 0; e < eps_list.size(); ++e) {
       const Real eps = eps_list[e];
-      const std::string tag = "_eps" + sph::harness::fmt(eps, 2);
       const std::uint64_t sd = static_cast<std::uint64_t>(seed) + e;
-      {
-        auto s = square(30);
-        jitter(s, eps, sd);
-        report("square", 2, eps, classify(s, p2, fs::path(args.out) / ("shape_square" + tag + ".dat")));
-      }
-      {
-        auto s = disc(15);
-        jitter(s, eps, sd + 100);
-        report("circle", 2, eps, classify(s, p2, fs::path(args.out) / ("shape_circle" + tag + ".dat")));
-      }
-      {
-        auto s = tank<2>({40, 20, 1});
-        jitter(s, eps, sd + 200);
-        report("tank", 2, eps, classify(s, p2, fs::path(args.out) / ("shape_tank" + tag + ".dat")));
-      }
-      {
-        auto s = cube(14);
-        jitter(s, eps, sd + 300);
-        report("cube", 3, eps, classify(s, p3, fs::path(args.out) / ("shape_cube" + tag + ".dat")));
-      }
-      {
-        auto s = tank<3>({16, 16, 10});
-        jitter(s, eps, sd + 400);
-        report("tank3d", 3, eps, classify(s, p3, fs::path(args.out) / ("shape_tank3d" + tag + ".dat")));
-      }
+      auto run = [&](auto shape, const std::string& name, int dim, std::uint64_t stream, const auto& prm) {
+        jitter(shape, eps, sd + stream);
+        const Score sc = classify(shape, prm, fs::path(args.out) / ("shape_" + name + "_eps" + sph::harness::fmt(eps, 2) + ".dat"));
+        report(name, dim, eps, sc);
+        tex << name << " & " << eps << " & " << sc.n << " & " << sph::harness::fmt(sc.precision(), 4) << " & "
+            << sph::harness::fmt(sc.recall(), 4) << " & " << sph::harness::fmt(sc.rms_angle_deg, 3) << " & "
+            << sph::harness::fmt(sc.max_angle_deg, 3) << " & " << sph::harness::fmt(sc.rms_angle_wall_deg, 3) << "\\\\\n";
+      };
+      run(square(30), "square", 2, 0, p2);
+      run(disc(15), "circle", 2, 100, p2);
+      run(tank<2>({40, 20, 1}), "tank", 2, 200, p2);
+      run(cube(14), "cube", 3, 300, p3);
+      run(tank<3>({16, 16, 10}), "tank3d", 3, 400, p3);
     }
+    tex << "\\bottomrule\\end{tabular}\n";
     std::cout << "free_surface: " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";
     return log.failures() > 0 ? 1 : 0;
   } catch (const std::exception& e) {

@@ -5,7 +5,7 @@
 //! times the free-surface detection classifies the water particles; over the bulk ones (class A_3 with
 //! no surface or splash particle within 3h) two disorder measures: the standard deviation of div r (= d on a regular lattice) and the RMS of
 //! h |grad C| (0 on a regular lattice; the quantity shifting drives down). At the last sample both must
-//! be lower with shifting. Bounds: checks.toml. Writes disorder.dat and particles_<run>_t<t>.dat.
+//! be lower with shifting. Bounds: checks.toml. Writes disorder.dat, disorder.tex and particles_<run>_t<t>.dat.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +15,7 @@
 #include "cases/builders.hpp"
 #include "core/error.hpp"
 #include "harness/checks.hpp"
+#include "harness/latex.hpp"
 #include "harness/study_args.hpp"
 #include "io/table_reader.hpp"
 #include "time/simulation.hpp"
@@ -120,6 +121,19 @@ int main(int argc, char** argv) {
       for (const auto& r : res) o << " " << r[j].n;
       o << "\n";
     }
+    std::ofstream tex(fs::path(args.out) / "disorder.tex");
+    tex << "\\begin{tabular}{l" << std::string(2 * runs.size(), 'r') << "}\\toprule & \\multicolumn{" << runs.size()
+        << "}{c}{std$(\\nabla\\cdot\\mathbf r)$} & \\multicolumn{" << runs.size() << "}{c}{RMS $h|\\nabla C|$}\\\\\n$t$ [s]";
+    for (int m = 0; m < 2; ++m)
+      for (const auto& r : runs) tex << " & \\texttt{" << sph::harness::latex_escape(r.name) << "}";
+    tex << "\\\\\\midrule\n";
+    for (std::size_t j = 0; j < samples.size(); ++j) {
+      tex << samples[j];
+      for (const auto& r : res) tex << " & " << sph::harness::fmt(r[j].std_div_r, 3);
+      for (const auto& r : res) tex << " & " << sph::harness::fmt(r[j].rms_gradC, 3);
+      tex << "\\\\\n";
+    }
+    tex << "\\bottomrule\\end{tabular}\n";
     const std::string at = "t = " + sph::harness::fmt(samples.back(), 3) + " s: ";
     for (std::size_t k = 1; k < runs.size(); ++k) {
       if (!runs[k].checked) continue;

@@ -147,6 +147,7 @@ void read_checkpoint(const std::string& path, Simulation<D>& sim, const std::str
     w.a.assign(nw, Vec<D>::Zero());
     w.p.assign(nw, 0.0);
     w.kernel_sum.assign(nw, 0.0);
+    w.p_k.clear();
     w.rho_k.clear();
     w.c_k.clear();
     const auto b = get_d(f, "bodies", path);

@@ -12,6 +12,9 @@
 
 namespace sph {
 
+//! Most fluid phases a case may declare (fixed-size per-phase sums in the dummy-pressure sweep).
+inline constexpr std::size_t kMaxPhases = 4;
+
 template <int D>
 struct Fluid {
   std::vector<Vec<D>> x;    //!< position [m]
@@ -57,6 +60,7 @@ struct Walls {
   std::vector<Vec<D>> a;     //!< wall acceleration a_d [m/s^2] (enters Eq. 9)
   std::vector<Real> p;       //!< dummy pressure p_d (Eq. 9) [Pa]
   std::vector<Real> kernel_sum;  //!< sum_f W_df (0: the dummy sees no fluid)
+  std::vector<Real> p_k;     //!< pressure a phase-k particle meets at the dummy (numerics.dummy_pressure), same layout [Pa]
   std::vector<Real> rho_k;   //!< dummy density per phase k, Eq. 10 with phase k's EOS: [d * n_phases + k] [kg/m^3]
   std::vector<Real> c_k;     //!< dummy sound speed per phase k [m/s], same layout
   std::vector<int> group;    //!< index into motions

@@ -65,14 +65,13 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
     });
     if (w.size() > 0) {
       const std::size_t n_phases = eos.size(), k_a = static_cast<std::size_t>(f.phase[a]);
-      const Real p_floor = physics::dummy_pressure_floor(eos[k_a]);
       wall_cells.visit(cell_a, [&](Index b) {
         const Vec<D> r_ab = x_a - w.x[b];
         const Real r2 = r_ab.squaredNorm();
         if (r2 >= r2_max || r2 == 0.0) return;
         const Real r = std::sqrt(r2), inv_r = 1.0 / r;
         const std::size_t i = static_cast<std::size_t>(b) * n_phases + k_a;  // Eq. 10 with the EOS of a's phase
-        const Real pF = pair(wall_solver, r_ab, r, inv_r, riemann::FaceState{w.rho_k[i], w.u[b].dot(r_ab) * inv_r, std::max(w.p[b], p_floor), w.c_k[i]}, V_w);
+        const Real pF = pair(wall_solver, r_ab, r, inv_r, riemann::FaceState{w.rho_k[i], w.u[b].dot(r_ab) * inv_r, w.p_k[i], w.c_k[i]}, V_w);
         const int k = w.body[b];
         if (k >= 0) {  // reaction on the body: F_ab = 2 p* V_a V_b grad_a W_ab
           const Vec<D> F_ab = (2.0 * pF * V_a * V_w) * r_ab;

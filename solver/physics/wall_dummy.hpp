@@ -1,9 +1,15 @@
 //! \file wall_dummy.hpp
 //! \brief Adami et al. 2012 dummy-particle pressure, paper Eq. 9 (method.md §4):
 //!   p_d = [ sum_f p_f W_df + (g - a_d) . sum_f rho_f (r_d - r_f) W_df ] / sum_f W_df,
-//! summed over fluid particles of all phases; a dummy that sees no fluid gets p_d = 0 (unused).
-//! Its density and sound speed follow per interacting phase k from the inverse EOS (Eq. 10) of phase k,
-//! with p_d clipped to that phase's floor (cut-off, and above vacuum -B); stored as w.rho_k, w.c_k.
+//! summed over fluid particles of all phases (w.p, written to the snapshots); a dummy that sees no fluid
+//! gets p_d = 0 (unused). The pressure a phase-k particle meets at the dummy, w.p_k, is either the same
+//! p_d ("all_phases", method.md §4 as written) or Eq. 9 summed over phase-k fluid only ("per_phase",
+//! numerics.dummy_pressure [U]): near the water line a dummy above the water surface extrapolates the
+//! water's hydrostatic gradient to p_d ~ p_i - rho_w g dy, hundreds of pascals below the air pressure,
+//! and that suction pulls air particles into the side walls (verification/hydrostatic_tank,
+//! validation/dambreak_lobovsky2014_air). Its density and sound speed follow per interacting phase k
+//! from the inverse EOS (Eq. 10) of phase k, with p_k clipped to that phase's floor (cut-off, and above
+//! vacuum -B); stored as w.p_k, w.rho_k, w.c_k (layout [d * n_phases + k]).
 #pragma once
 
 #include <algorithm>
@@ -22,32 +28,43 @@ inline Real dummy_pressure_floor(const eos::Tait& eos) { return std::max(eos.p_m
 
 template <int D>
 void wall_dummy_pressure(Walls<D>& w, const Fluid<D>& f, const CellList<D>& wall_cells, const CellList<D>& fluid_cells,
-                         const kernels::Gaussian<D>& W, const Vec<D>& g, const std::vector<eos::Tait>& eos) {
+                         const kernels::Gaussian<D>& W, const Vec<D>& g, const std::vector<eos::Tait>& eos,
+                         bool per_phase) {
   const Real r2_max = W.support_radius() * W.support_radius();
   const std::size_t n_phases = eos.size();
-  w.rho_k.resize(static_cast<std::size_t>(w.size()) * n_phases);
-  w.c_k.resize(w.rho_k.size());
+  w.p_k.resize(static_cast<std::size_t>(w.size()) * n_phases);
+  w.rho_k.resize(w.p_k.size());
+  w.c_k.resize(w.p_k.size());
 #pragma omp parallel for schedule(static)
   for (Index d = 0; d < w.size(); ++d) {
     const Vec<D> x_d = w.x[d];
-    Real sum_W = 0.0, sum_pW = 0.0;
-    Vec<D> sum_rho_rW = Vec<D>::Zero();
+    Real sum_W[kMaxPhases] = {}, sum_pW[kMaxPhases] = {}, sum_rho_r_g[kMaxPhases] = {};  // per phase
+    const Vec<D> g_rel = g - w.a[d];
     fluid_cells.visit(wall_cells.key(d), [&](Index b) {
       const Vec<D> r_df = x_d - f.x[b];
       const Real r2 = r_df.squaredNorm();
       if (r2 >= r2_max) return;
       const Real W_df = W.W(std::sqrt(r2));
-      sum_W += W_df;
-      sum_pW += f.p[b] * W_df;
-      sum_rho_rW += (f.rho[b] * W_df) * r_df;
+      const int k = f.phase[b];
+      sum_W[k] += W_df;
+      sum_pW[k] += f.p[b] * W_df;
+      sum_rho_r_g[k] += f.rho[b] * W_df * g_rel.dot(r_df);
     });
-    w.kernel_sum[d] = sum_W;
-    w.p[d] = sum_W > 0.0 ? (sum_pW + (g - w.a[d]).dot(sum_rho_rW)) / sum_W : 0.0;
+    Real all_W = 0.0, all_num = 0.0;
     for (std::size_t k = 0; k < n_phases; ++k) {
-      const Real p_d = std::max(w.p[d], dummy_pressure_floor(eos[k]));
+      all_W += sum_W[k];
+      all_num += sum_pW[k] + sum_rho_r_g[k];
+    }
+    w.kernel_sum[d] = all_W;
+    w.p[d] = all_W > 0.0 ? all_num / all_W : 0.0;
+    for (std::size_t k = 0; k < n_phases; ++k) {
+      const std::size_t i = static_cast<std::size_t>(d) * n_phases + k;
+      const Real p_own = sum_W[k] > 0.0 ? (sum_pW[k] + sum_rho_r_g[k]) / sum_W[k] : w.p[d];
+      const Real p_d = std::max(per_phase ? p_own : w.p[d], dummy_pressure_floor(eos[k]));
       const Real rho_d = eos[k].density(p_d);
-      w.rho_k[static_cast<std::size_t>(d) * n_phases + k] = rho_d;
-      w.c_k[static_cast<std::size_t>(d) * n_phases + k] = eos[k].sound_speed(rho_d);
+      w.p_k[i] = p_d;
+      w.rho_k[i] = rho_d;
+      w.c_k[i] = eos[k].sound_speed(rho_d);
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "io/table_reader.hpp"
+#include "particles/particles.hpp"
 
 namespace sph::run {
 
@@ -45,6 +46,7 @@ NumericsSpec read_numerics(const toml::table* t) {
   n.riemann.limiter_alpha = r.real("limiter_alpha", n.riemann.limiter_alpha, 0.0, 10.0);
   n.wall_riemann = r.choice("wall_riemann", n.wall_riemann, {"pvrs", "same"});
   n.well_balanced = r.boolean("well_balanced", n.well_balanced);
+  n.dummy_pressure = r.choice("dummy_pressure", n.dummy_pressure, {"per_phase", "all_phases"});
   n.cfl = r.real("cfl", n.cfl, 0.0, 1.0, true);
   n.pressure_cutoff = eos::parse_pressure_cutoff(r.string("pressure_cutoff", eos::to_string(n.pressure_cutoff)),
                                                  "numerics.pressure_cutoff");
@@ -122,6 +124,9 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
   const std::size_t D = static_cast<std::size_t>(s.dim);
   const auto phases = top.tables("phase");
   if (phases.empty()) throw InputError("[[phase]] is missing: at least one fluid phase is needed");
+  if (phases.size() > kMaxPhases)
+    throw InputError("[[phase]]: " + std::to_string(phases.size()) + " phases declared, at most " + std::to_string(kMaxPhases) +
+                     " are allowed");
   for (std::size_t k = 0; k < phases.size(); ++k) {
     TableReader r(*phases[k], "phase[" + std::to_string(k) + "]");
     PhaseSpec p;
@@ -183,11 +188,15 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
     TableReader r(*p, "probe[" + std::to_string(s.probes.size()) + "]");
     ProbeSpec ps;
     ps.name = r.string("name", std::nullopt);
-    ps.position = r.reals("position", std::nullopt, D, -1e6, 1e6);
+    ps.at = r.string("at", std::string());
+    if (ps.at.empty()) ps.position = r.reals("position", std::nullopt, D, -1e6, 1e6);
+    else if (p->contains("position"))
+      throw InputError(r.path("at") + " = \"" + ps.at + "\" and " + r.path("position") +
+                       " are both given: a probe is placed either at a builder's named point or at a position");
     ps.body = r.string("body", std::string());
     r.finish();
     if (!ps.body.empty()) s.body_index(ps.body, r.path("body"));
-    for (std::size_t i = 0; i < D; ++i)
+    for (std::size_t i = 0; i < ps.position.size(); ++i)
       if (ps.position[i] < s.domain_min[i] || ps.position[i] > s.domain_max[i])
         throw InputError("probe \"" + ps.name + "\" position[" + std::to_string(i) + "] lies outside the domain");
     s.probes.push_back(ps);
@@ -230,6 +239,7 @@ toml::table to_toml(const CaseSpec& s) {
                                    {"limiter_alpha", n.riemann.limiter_alpha},
                                    {"wall_riemann", n.wall_riemann},
                                    {"well_balanced", n.well_balanced},
+                                   {"dummy_pressure", n.dummy_pressure},
                                    {"cfl", n.cfl},
                                    {"pressure_cutoff", eos::to_string(n.pressure_cutoff)},
                                    {"dt_fixed", n.dt_fixed},
@@ -255,7 +265,9 @@ toml::table to_toml(const CaseSpec& s) {
   t.insert("domain", toml::table{{"min", arr(s.domain_min)}, {"max", arr(s.domain_max)}});
   toml::array probes;
   for (const auto& p : s.probes) {
-    toml::table pt{{"name", p.name}, {"position", arr(p.position)}};
+    toml::table pt{{"name", p.name}};
+    if (p.at.empty()) pt.insert("position", arr(p.position));
+    else pt.insert("at", p.at);
     if (!p.body.empty()) pt.insert("body", p.body);
     probes.push_back(pt);
   }

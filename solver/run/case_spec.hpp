@@ -32,8 +32,13 @@ struct NumericsSpec {
   std::string wall_riemann = "same";
   //! Remove the hydrostatic part rho~ g . (r_b - r_a) of p_L - p_R from u* (Eq. 4) [U]. Without it the u*
   //! pressure term diffuses density wherever the kernel is truncated (free surface, walls) even at rest:
-  //! the hydrostatic tank gains energy and pressure without bound (verification/long_run).
-  bool well_balanced = false;
+  //! the hydrostatic tank gains energy and pressure until a particle escapes (verification/long_run).
+  //! Default on: `false` is the paper's Eq. 4 as written.
+  bool well_balanced = true;
+  //! Pressure a fluid particle of phase k meets at a wall dummy [U] (physics/wall_dummy.hpp): "all_phases"
+  //! (Eq. 9 summed over water and air, method.md §4) or "per_phase" (Eq. 9 over phase-k fluid only: a dummy
+  //! above the water line no longer extrapolates the water's hydrostatic gradient into the air).
+  std::string dummy_pressure = "per_phase";
   Real cfl = 0.25;                  //!< paper Eq. 8
   eos::PressureCutoff pressure_cutoff = eos::PressureCutoff::both_phases;  //!< method.md §3.1 [U]
   Real dt_fixed = 0;                //!< > 0: fixed time step [s] (temporal-order studies); 0: Eq. 8
@@ -79,7 +84,8 @@ struct RunSpec {
 
 struct ProbeSpec {
   std::string name;
-  std::vector<Real> position;  //!< D coordinates at t = 0 [m]
+  std::vector<Real> position;  //!< D coordinates at t = 0 [m] (empty when `at` is set)
+  std::string at;              //!< or: a named point of the builder (Scene::points), e.g. a panel's "P1"
   std::string body;            //!< when set, the probe moves rigidly with this body
 };
 

@@ -166,6 +166,7 @@ void Simulation<D>::rebuild_neighbours() {
     permute(walls_.a, wo, scratch_vec_);
     permute(walls_.p, wo, scratch_real_);
     permute(walls_.kernel_sum, wo, scratch_real_);
+    walls_.p_k.clear();
     walls_.rho_k.clear();  // recomputed per phase by the next dummy-pressure sweep
     walls_.c_k.clear();
     permute(walls_.group, wo, scratch_int_);
@@ -212,7 +213,8 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   walls_.set_time(t);
   place_body_dummies();
   const Vec<D> g = gravity(t);
-  if (walls_.size() > 0) physics::wall_dummy_pressure(walls_, fluid_, wall_cells_, fluid_cells_, W_, g, eos_);
+  if (walls_.size() > 0) physics::wall_dummy_pressure(walls_, fluid_, wall_cells_, fluid_cells_, W_, g, eos_,
+                                                           spec_.numerics.dummy_pressure == "per_phase");
   const auto t1 = Clock::now();
   drho.resize(fluid_.x.size());
   du.resize(fluid_.x.size());

@@ -87,6 +87,9 @@ BOOST_AUTO_TEST_CASE(one_rule_each) {
       {"unknown shifting density", "shifting.density=\"taylor\"", "shifting.density"},
       {"unknown shifting velocity", "shifting.velocity=\"mean\"", "shifting.velocity"},
       {"splash above the candidate screen", "free_surface.splash_lambda=0.9", "free_surface.splash_lambda"},
+      {"unknown dummy-pressure rule", "numerics.dummy_pressure=\"mixed\"", "numerics.dummy_pressure"},
+      {"well_balanced not a boolean", "numerics.well_balanced=1", "numerics.well_balanced"},
+      {"probe with both at and position", "probe.p.at=\"P1\"", "probe[0].at"},
   };
   for (const auto& r : rules) {
     const std::string msg = rejection(kValid, {r.set});
@@ -115,6 +118,14 @@ max = [1.0, 1.0]
 )");
   SPH_CHECK(log().holds("rejects a case without [[phase]]", no_phase.find("[[phase]]") != std::string::npos,
                         "issue 7: empty phases are an error; got: " + no_phase));
+  {
+    std::string five = kValid;
+    for (int k = 1; k < 5; ++k)
+      five += "[[phase]]\nname = \"ph" + std::to_string(k) + "\"\nrho0 = 1.0\nc0 = 30.0\ngamma = 1.4\n";
+    const std::string msg = rejection(five);
+    SPH_CHECK(log().holds("rejects five phases naming [[phase]]", msg.find("[[phase]]") != std::string::npos && msg.find("at most 4") != std::string::npos,
+                          "the dummy-pressure sweep keeps fixed-size per-phase sums (kMaxPhases = 4); got: " + (msg.empty() ? "accepted" : msg)));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(mutated_case_files_never_crash) {

@@ -22,5 +22,6 @@ int run_checks_summary(const Args& args);
 int run_validate_case(const Args& args);
 //! `slamsph flat-plate-study DIR --tier default|paper --out OUT`: the flat-plate validation study.
 int run_flat_plate_study(const Args& args);
+int run_panel_study(const Args& args);
 
 }  // namespace sph::app

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/run_summary.hpp"
 #include "app/validate_data.hpp"
 #include "core/error.hpp"
 #include "harness/checks.hpp"
@@ -39,19 +40,7 @@ struct Metrics {
   double F_noise = NAN, p_noise = NAN;  // RMS of the signal minus its box average over noise_width, t >= t0 [N], [Pa]
 };
 
-//! RMS over x >= x0 of y - box_average(y, width) (nan as zero): the content faster than 1/width.
-double noise_rms(const validate::Curve& c, double x0, double width) {
-  const validate::Curve smooth = validate::box_average(c, width);
-  double s2 = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < c.x.size(); ++k) {
-    if (c.x[k] < x0) continue;
-    const double y = std::isnan(c.y[k]) ? 0.0 : c.y[k];
-    s2 += (y - smooth.y[k]) * (y - smooth.y[k]);
-    ++n;
-  }
-  return n > 0 ? std::sqrt(s2 / n) : NAN;
-}
+using validate::noise_rms;
 
 //! Runs (or reuses) one configuration and measures it.
 Metrics run_and_measure(const std::string& case_file, const std::vector<std::string>& overrides, const fs::path& out,
@@ -78,6 +67,7 @@ Metrics run_and_measure(const std::string& case_file, const std::vector<std::str
     opt.quiet = true;
     std::cout << "flat-plate-study: running " << out.filename().string() << " (dx = " << dx << " m)" << std::endl;
     run::run_case(spec, opt);
+    write_run_summary(opt.out_dir);
   }
   Metrics m;
   const Table bodies = read_table((out / "bodies.csv").string()), probes = read_table((out / "probes.csv").string()),

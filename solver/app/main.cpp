@@ -20,6 +20,7 @@ constexpr const char* kUsage =
     "  riemann         exact Riemann solution for Tait (barotropic) or ideal-gas fluids\n"
     "  checks-summary  collect verification check records into the summary table\n"
     "  flat-plate-study  the flat-plate validation (air vs no air, lengths, ladder)\n"
+    "  panel-study     an insulation-panel study: run its points (one process each, or all), collect the checks\n"
     "  validate-case   run a validation case and evaluate its checks: slamsph validate-case DIR --out OUT\n"
     "  version         print the version and git sha\n"
     "Run 'slamsph <command> --help' for the options of a command.\n";
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     if (command == "checks-summary") return sph::app::run_checks_summary(args);
     if (command == "validate-case") return sph::app::run_validate_case(args);
     if (command == "flat-plate-study") return sph::app::run_flat_plate_study(args);
+    if (command == "panel-study") return sph::app::run_panel_study(args);
     if (command == "version") {
       std::cout << "slamsph 0.1.0 git " << sph::kGitSha << (sph::kGitDirty ? " (dirty)" : "") << "\n";
       return 0;

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/run_summary.hpp"
 #include "core/error.hpp"
 #include "run/runner.hpp"
 
@@ -62,7 +63,7 @@ int run_run(const Args& args) {
   if (out_dir.empty()) throw InputError("missing -o DIR (the output folder)");
   const run::CaseSpec spec = run::load_case(case_file, overrides);
   opt.out_dir = out_dir;
-  run::run_case(spec, opt);
+  if (run::run_case(spec, opt).status == "completed") write_run_summary(out_dir);
   return 0;
 }
 

@@ -2,6 +2,8 @@
 //! \brief [[compare]] variants of a validation case (see validate_compare.hpp).
 #include "app/validate_compare.hpp"
 
+#include "app/run_summary.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -29,7 +31,7 @@ CachedRun run_cached(const run::CaseSpec& spec, const fs::path& run_dir, run::Ru
   fs::remove_all(run_dir);
   opt.out_dir = run_dir.string();
   try {
-    run::run_case(spec, opt);
+    if (run::run_case(spec, opt).status == "completed") write_run_summary(opt.out_dir);
     r.ok = true;
     r.status = "completed";
   } catch (const RunError& e) {

@@ -104,9 +104,9 @@ Curve read_probe(const std::string& probes_csv, const std::string& probe) {
   return curve(t, 0, t.col("p_" + probe + "[Pa]"));
 }
 
-Curve front_from_snapshots(const std::string& run_dir, int phase, double dx) {
+std::vector<std::pair<double, std::string>> snapshot_files(const std::string& run_dir) {
   namespace fs = std::filesystem;
-  std::vector<std::pair<double, double>> pts;
+  std::vector<std::pair<double, std::string>> files;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   for (const auto& e : fs::directory_iterator(run_dir)) {
     const std::string name = e.path().filename().string();
@@ -119,16 +119,38 @@ Curve front_from_snapshots(const std::string& run_dir, int phase, double dx) {
       H5Aread(a, H5T_NATIVE_DOUBLE, &t);
       H5Aclose(a);
     }
-    const std::vector<double> pos = read_h5(file, "/fluid/position");
-    const std::vector<double> ph = read_h5(file, "/fluid/phase");
     H5Fclose(file);
+    if (std::isfinite(t)) files.emplace_back(t, e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+Snapshot read_snapshot(const std::string& path, double t) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw InputError("cannot open snapshot " + path);
+  Snapshot s;
+  s.t = t;
+  s.x = read_h5(file, "/fluid/position");
+  s.p = read_h5(file, "/fluid/pressure");
+  s.rho = read_h5(file, "/fluid/density");
+  s.phase = read_h5(file, "/fluid/phase");
+  s.wall_x = read_h5(file, "/walls/position");
+  H5Fclose(file);
+  return s;
+}
+
+Curve front_from_snapshots(const std::string& run_dir, int phase, double dx) {
+  std::vector<std::pair<double, double>> pts;
+  for (const auto& [t, path] : snapshot_files(run_dir)) {
+    const Snapshot s = read_snapshot(path, t);
     double x_max = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < ph.size(); ++i)
-      if (static_cast<int>(ph[i]) == phase) x_max = std::max(x_max, pos[3 * i]);
-    if (std::isfinite(t) && std::isfinite(x_max)) pts.emplace_back(t, x_max + 0.5 * dx);
+    for (std::size_t i = 0; i < s.phase.size(); ++i)
+      if (static_cast<int>(s.phase[i]) == phase) x_max = std::max(x_max, s.x[3 * i]);
+    if (std::isfinite(x_max)) pts.emplace_back(t, x_max + 0.5 * dx);
   }
   if (pts.empty()) throw InputError("no snapshot with particles of phase " + std::to_string(phase) + " in " + run_dir);
-  std::sort(pts.begin(), pts.end());
   Curve c;
   c.x_name = "t[s]";
   c.y_name = "x_front[m]";
@@ -181,6 +203,47 @@ double impulse(const Curve& c, Window w) {
     sum += 0.5 * (ya + yb) * (b - a);
   }
   return sum;
+}
+
+Pulse pulse(const Curve& c, Window w) {
+  Pulse P;
+  peak(c, w, P.peak, P.x_peak);
+  P.impulse = impulse(c, w);
+  P.rise = P.fwhm = kNaN;
+  if (std::isnan(P.peak) || P.peak <= 0.0) return P;  // rise and width of a positive pulse only
+  std::size_t ip = 0;
+  while (ip < c.x.size() && c.x[ip] != P.x_peak) ++ip;
+  auto y_at = [&](std::size_t k) { return std::isnan(c.y[k]) ? 0.0 : c.y[k]; };
+  // the last upward crossing of `level` before the peak / the first downward one after it
+  auto before = [&](double level) {
+    for (std::size_t k = ip; k > 0; --k)
+      if (c.x[k - 1] < w.lo) return kNaN;
+      else if (y_at(k - 1) < level)
+        return c.x[k - 1] + (c.x[k] - c.x[k - 1]) * (level - y_at(k - 1)) / (y_at(k) - y_at(k - 1));
+    return kNaN;
+  };
+  auto after = [&](double level) {
+    for (std::size_t k = ip; k + 1 < c.x.size(); ++k)
+      if (c.x[k + 1] > w.hi) return kNaN;
+      else if (y_at(k + 1) < level) return c.x[k] + (c.x[k + 1] - c.x[k]) * (y_at(k) - level) / (y_at(k) - y_at(k + 1));
+    return kNaN;
+  };
+  P.rise = before(0.9 * P.peak) - before(0.1 * P.peak);
+  P.fwhm = after(0.5 * P.peak) - before(0.5 * P.peak);
+  return P;
+}
+
+double noise_rms(const Curve& c, double x0, double width) {
+  const Curve smooth = box_average(c, width);
+  double s2 = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < c.x.size(); ++k) {
+    if (c.x[k] < x0) continue;
+    const double y = std::isnan(c.y[k]) ? 0.0 : c.y[k];
+    s2 += (y - smooth.y[k]) * (y - smooth.y[k]);
+    ++n;
+  }
+  return n > 0 ? std::sqrt(s2 / n) : kNaN;
 }
 
 double rms_diff(const Curve& sim, const Curve& ref, Window w, int& used) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph::app::validate {
@@ -31,6 +32,15 @@ struct Table {
   std::size_t col(const std::string& prefix) const;
 };
 Table read_table(const std::string& path);
+//! The particle snapshots particles_*.h5 of a run: (time, path), sorted by time.
+std::vector<std::pair<double, std::string>> snapshot_files(const std::string& run_dir);
+//! The fields of one snapshot the analyses use: positions as x,y,z triples [m], gauge pressure [Pa],
+//! density [kg/m^3], phase index; wall and body dummy positions.
+struct Snapshot {
+  double t = 0;
+  std::vector<double> x, p, rho, phase, wall_x;
+};
+Snapshot read_snapshot(const std::string& path, double t);
 //! Front position from the snapshots particles_*.h5 in `run_dir`: x = t [s], y = max x of the fluid
 //! particles of phase `phase` plus dx/2 (the edge of the leading particle's volume) [m].
 Curve front_from_snapshots(const std::string& run_dir, int phase, double dx);
@@ -46,6 +56,16 @@ void peak(const Curve& c, Window w, double& y_max, double& x_at);
 //! Trapezoid integral of y over the window (nan values count as zero: no water = zero gauge pressure);
 //! the curve is clipped to the window by linear interpolation at its ends.
 double impulse(const Curve& c, Window w);
+//! The shape of one pulse on a window: peak and its abscissa, impulse, 10-90 % rise time (the last
+//! crossings of 0.1 and 0.9 of the peak before it) and the width at half maximum (the crossings of
+//! half the peak around it), crossings interpolated linearly; nan where a crossing is not on the window
+//! or the peak is not positive.
+struct Pulse {
+  double peak = 0, x_peak = 0, impulse = 0, rise = 0, fwhm = 0;
+};
+Pulse pulse(const Curve& c, Window w);
+//! RMS over x >= x0 of y - box_average(y, width) (nan as zero): the content of the signal faster than 1/width.
+double noise_rms(const Curve& c, double x0, double width);
 //! RMS of sim(x_k) - ref(x_k) over the reference points x_k in the window that lie inside the
 //! simulated range; sim is interpolated linearly (gsl_interp_linear). `used` = points compared.
 double rms_diff(const Curve& sim, const Curve& ref, Window w, int& used);

@@ -19,6 +19,7 @@ constexpr Entry kBuilders[] = {
     {"tank_2d", 2},
     {"dam_break_2d", 2},
     {"flat_plate_2d", 2},
+    {"panel_2d", 2},
 };
 }  // namespace
 
@@ -57,6 +58,7 @@ Scene<2> build_scene<2>(const run::CaseSpec& spec) {
   builder_dimension(spec.builder, 2);
   if (spec.builder == "dam_break_2d") return build_dam_break_2d(spec);
   if (spec.builder == "flat_plate_2d") return build_flat_plate_2d(spec);
+  if (spec.builder == "panel_2d") return build_panel_2d(spec);
   return build_tank_2d(spec);
 }
 

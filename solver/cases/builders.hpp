@@ -26,6 +26,7 @@ Scene<1> build_piston_1d(const run::CaseSpec& spec);
 Scene<2> build_tank_2d(const run::CaseSpec& spec);
 Scene<2> build_dam_break_2d(const run::CaseSpec& spec);
 Scene<2> build_flat_plate_2d(const run::CaseSpec& spec);
+Scene<2> build_panel_2d(const run::CaseSpec& spec);
 //! The RigidBody<D> of [[body]] k of the spec (mass, locks, motion, initial velocity), centre at x_c.
 template <int D>
 RigidBody<D> make_body(const run::CaseSpec& spec, int k, const Vec<D>& x_c);

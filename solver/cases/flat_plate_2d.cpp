@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cases/builders.hpp"
+#include "cases/tank_fill.hpp"
 #include "core/error.hpp"
 #include "io/table_reader.hpp"
 
@@ -62,10 +63,6 @@ Scene<2> build_flat_plate_2d(const run::CaseSpec& spec) {
                      " m: the dummy layers of the two faces would see each other's fluid (method.md §5)");
   if (Ha > 0.0 && H + gap + t_p > H + Ha - 3.0 * dx)
     throw InputError("geometry: the plate (gap + thickness) does not fit under the lid (air_height too small)");
-  const Real g_eff = -spec.gravity[1];
-  const eos::Tait eos_w = spec.eos(k_w);
-  const eos::Tait eos_a = spec.eos(k_a >= 0 ? k_a : k_w);
-  const Real p_interface = k_a >= 0 ? eos_a.hydrostatic_pressure(0.0, Ha, g_eff) : 0.0;
 
   // the plate block on the particle lattice: columns i0..i0+nl-1, rows from the plate bottom y_b
   const long nx = static_cast<long>(std::floor(W / dx + 1e-9));
@@ -76,32 +73,12 @@ Scene<2> build_flat_plate_2d(const run::CaseSpec& spec) {
   const long ny_w = static_cast<long>(std::floor(H / dx + 1e-9));
   const long ny_p = static_cast<long>(std::ceil(t_p / dx - 1e-9));
   const long j_b = ny_w + n_gap;  // first plate row
-  const long ny_top = static_cast<long>(std::floor((k_a >= 0 ? H + Ha : wall_top) / dx + 1e-9));
   auto in_plate = [&](long i, long j) { return i >= i0 && i < i0 + nl && j >= j_b && j < j_b + ny_p; };
 
   Scene<2> s;
-  for (long j = 0; j < (k_a >= 0 ? ny_top : ny_w); ++j)
-    for (long i = 0; i < nx; ++i) {
-      if (in_plate(i, j)) continue;
-      const Vec<2> x((i + 0.5) * dx, (j + 0.5) * dx);
-      const bool is_water = j < ny_w;
-      const Real p = is_water ? eos_w.hydrostatic_pressure(p_interface, H - x[1], g_eff)
-                              : eos_a.hydrostatic_pressure(0.0, H + Ha - x[1], g_eff);
-      const Real rho = (is_water ? eos_w : eos_a).density(p);
-      s.fluid.add(x, Vec<2>::Zero(), rho, rho * dx * dx, is_water ? k_w : k_a);
-    }
-  // tank walls (fixed), lid when there is air
-  s.walls.motions.resize(1);
-  for (int k = 0; k < layers; ++k) {
-    for (long i = -layers; i < nx + layers; ++i) {
-      s.walls.add(Vec<2>((i + 0.5) * dx, -(k + 0.5) * dx), 0);
-      if (k_a >= 0) s.walls.add(Vec<2>((i + 0.5) * dx, (ny_top + k + 0.5) * dx), 0);
-    }
-    for (long j = 0; j < ny_top; ++j) {
-      s.walls.add(Vec<2>(-(k + 0.5) * dx, (j + 0.5) * dx), 0);
-      s.walls.add(Vec<2>((nx + k + 0.5) * dx, (j + 0.5) * dx), 0);
-    }
-  }
+  fill_tank_2d(s, spec, Tank2D{W, H, Ha, wall_top, layers, k_w, k_a}, [&](const Vec<2>& x) {
+    return in_plate(static_cast<long>(std::floor(x[0] / dx)), static_cast<long>(std::floor(x[1] / dx)));
+  });
   // the plate: rigid body dummies, centre at the block centre
   const Vec<2> centre((i0 + 0.5 * nl) * dx, (j_b + 0.5 * ny_p) * dx);
   RigidBody<2> body = make_body<2>(spec, k_body, centre);
@@ -114,6 +91,9 @@ Scene<2> build_flat_plate_2d(const run::CaseSpec& spec) {
   s.bodies.resize(spec.bodies.size());
   s.bodies[static_cast<std::size_t>(k_body)] = body;
   s.walls.volume = dx * dx;
+  // the impact-time origin (summary.json): the bottom face's centre reaching the still-water level
+  s.points.emplace_back("lowest", Vec<2>(centre[0], j_b * dx));
+  s.points.emplace_back("water_level", Vec<2>(centre[0], ny_w * dx));
   return s;
 }
 

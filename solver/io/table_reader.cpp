@@ -99,16 +99,23 @@ std::string TableReader::choice(const std::string& key, std::optional<std::strin
   throw InputError(path(key) + " = \"" + v + "\" is not allowed (one of " + list + ")");
 }
 
+namespace {
+constexpr std::size_t kAnyLength = static_cast<std::size_t>(-1);
+}  // namespace
+
 std::vector<Real> TableReader::reals(const std::string& key, std::optional<std::vector<Real>> fallback, std::size_t n,
                                      Real lo, Real hi) {
   const toml::node* node = get(key);
   if (node == nullptr) {
-    if (!fallback) throw InputError(path(key) + " is missing (an array of " + std::to_string(n) + " numbers)");
+    if (!fallback)
+      throw InputError(path(key) + " is missing (an array of " + (n == kAnyLength ? std::string() : std::to_string(n) + " ") +
+                       "numbers)");
     return *fallback;
   }
   auto arr = node->as_array();
-  if (!arr || arr->size() != n)
-    throw InputError(path(key) + " = " + show(*node) + " must be an array of " + std::to_string(n) + " numbers");
+  if (!arr || (n != kAnyLength && arr->size() != n))
+    throw InputError(path(key) + " = " + show(*node) + " must be an array of " +
+                     (n == kAnyLength ? std::string() : std::to_string(n) + " ") + "numbers");
   std::vector<Real> out;
   for (const auto& e : *arr) {
     Real v;
@@ -120,6 +127,10 @@ std::vector<Real> TableReader::reals(const std::string& key, std::optional<std::
     out.push_back(v);
   }
   return out;
+}
+
+std::vector<Real> TableReader::real_list(const std::string& key, std::optional<std::vector<Real>> fallback, Real lo, Real hi) {
+  return reals(key, std::move(fallback), kAnyLength, lo, hi);
 }
 
 std::vector<std::string> TableReader::strings(const std::string& key, const std::vector<std::string>& fallback,

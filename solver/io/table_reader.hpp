@@ -32,6 +32,9 @@ class TableReader {
   //! An array of `n` reals (n = dimension), each in [lo, hi].
   std::vector<Real> reals(const std::string& key, std::optional<std::vector<Real>> fallback, std::size_t n, Real lo,
                           Real hi);
+  //! An array of reals of any length (possibly empty), each in [lo, hi].
+  std::vector<Real> real_list(const std::string& key, std::optional<std::vector<Real>> fallback, Real lo = -1e6,
+                              Real hi = 1e6);
   //! An array of names, each from `allowed` (empty: any string).
   std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& fallback,
                                    const std::vector<std::string>& allowed);

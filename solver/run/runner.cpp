@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <algorithm>
 #include <csignal>
 #include <cmath>
 #include <cstdio>
@@ -96,7 +97,40 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
   man.config_hash = io::fnv1a_hex(resolved);
   man.threads = omp_get_max_threads();
 
-  Simulation<D> sim(spec, cases::build_scene<D>(spec));
+  Scene<D> scene = cases::build_scene<D>(spec);
+  // probe positions at t = 0: given, or a named point of the builder
+  std::vector<Vec<D>> probe_x;
+  for (const auto& p : spec.probes) {
+    Vec<D> x;
+    if (p.at.empty()) {
+      for (int d = 0; d < D; ++d) x[d] = p.position[static_cast<std::size_t>(d)];
+    } else {
+      auto it = std::find_if(scene.points.begin(), scene.points.end(), [&](const auto& q) { return q.first == p.at; });
+      if (it == scene.points.end()) {
+        std::string names;
+        for (const auto& q : scene.points) names += (names.empty() ? "" : ", ") + q.first;
+        throw InputError("probe \"" + p.name + "\": at = \"" + p.at + "\" is not a point of builder " + spec.builder +
+                         " (its points: " + (names.empty() ? std::string("none") : names) + ")");
+      }
+      x = it->second;
+    }
+    probe_x.push_back(x);
+  }
+  if (!scene.points.empty()) {  // the builder's named points, for the analysis of the run
+    std::ostringstream pts;
+    pts << "# slamsph named points of builder " << spec.builder << " at t = 0, case " << spec.id << ", git " << kGitSha
+        << "\n# body-attached points move with the body (bodies.csv: centre displacement, angle)\nname";
+    for (int d = 0; d < D; ++d) pts << ",x" << d << "[m]";
+    pts << "\n";
+    pts.precision(17);
+    for (const auto& [name, x] : scene.points) {
+      pts << name;
+      for (int d = 0; d < D; ++d) pts << "," << x[d];
+      pts << "\n";
+    }
+    write_atomic(out / "points.csv", pts.str());
+  }
+  Simulation<D> sim(spec, std::move(scene));
   const bool restarting = !opt.restart.empty();
   std::vector<Vec<D>> centres0;  // body centres at t = 0: body-attached probes keep their offset from them
   for (const auto& b : sim.bodies()) centres0.push_back(b.x_c);
@@ -109,7 +143,6 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
   for (const auto& p : spec.phases) names.push_back(p.name);
   io::SnapshotWriter snapshots(out.string(), names, kGitSha);
   std::ofstream probes, bodies_csv, diagnostics;
-  std::vector<Vec<D>> probe_x;     // position at t = 0
   std::vector<int> probe_body;     // body the probe moves with, -1: fixed
   std::vector<Vec<D>> probe_r0;    // offset from the body centre at t = 0
   const std::string probe_tmp = (out / "probes.csv").string();
@@ -120,10 +153,9 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
            << "# pressure by Shepard interpolation over fluid particles [Pa, gauge]; nan = no data (fluid kernel sum < "
            << spec.numerics.probe_min_kernel_sum << ")\n";
     std::ostringstream head;
-    for (const auto& p : spec.probes) {
-      Vec<D> x;
-      for (int d = 0; d < D; ++d) x[d] = p.position[static_cast<std::size_t>(d)];
-      probe_x.push_back(x);
+    for (std::size_t i = 0; i < spec.probes.size(); ++i) {
+      const auto& p = spec.probes[i];
+      const Vec<D> x = probe_x[i];
       const int kb = p.body.empty() ? -1 : spec.body_index(p.body, "probe.body");
       probe_body.push_back(kb);
       probe_r0.push_back(kb >= 0 ? Vec<D>(x - centres0[static_cast<std::size_t>(kb)]) : Vec<D>::Zero());

@@ -24,6 +24,8 @@ struct Scene {
   Fluid<D> fluid;
   Walls<D> walls;
   std::vector<RigidBody<D>> bodies;  //!< body k owns the dummies with walls.body == k
+  //! Named points a builder defines at t = 0 (probe positions on a body surface: [[probe]] at = name) [m].
+  std::vector<std::pair<std::string, Vec<D>>> points;
 };
 
 //! Wall-clock seconds spent per phase of the step.

@@ -1,0 +1,45 @@
+# reports/gnuplot/panel_common.gp: figures of an insulation-panel study (slamsph panel-study --collect).
+# Loaded by reports/gnuplot/<case>.gp after setting: base (the base point), dir, sha.
+load 'reports/gnuplot/style.gp'
+pts = system("awk '!/^#/ {print $1}' ".dir."/events.dat")
+probes = system("awk '/^# t/ {for (i = 3; i <= NF; i++) {s = $i; sub(/^p_/, \"\", s); sub(/.Pa.$/, \"\", s); printf \"%s \", s}}' ".dir."/series_".base.".dat")
+np = words(probes)
+set xlabel "t on the paper's clock [ms]"
+set ylabel "probe pressure [MPa]"
+set output dir.'/probes_base.pdf'
+set title "point ".base.": every probe" noenhanced
+plot for [k=1:np] dir.'/series_'.base.'.dat' u ($1*1e3):(column(k+1)/1e6) w l ls k t word(probes, k)
+set output dir.'/first_probe_points.pdf'
+set title "probe ".word(probes, 1)." at every study point" noenhanced
+plot for [k=1:words(pts)] dir.'/series_'.word(pts, k).'.dat' u ($1*1e3):($2/1e6) w l ls k t word(pts, k) noenhanced
+set output dir.'/bubble_area.pdf'
+set title "air between the dents (moves with the panel)"
+set ylabel "air area [cm^2 per m of span]"
+plot for [k=1:words(pts)] dir.'/bubble_'.word(pts, k).'.dat' u ($1*1e3):($2*1e4) w lp ls k t word(pts, k) noenhanced
+set output dir.'/bubble_pressure.pdf'
+set ylabel "mean air pressure between the dents [kPa]"
+plot for [k=1:words(pts)] dir.'/bubble_'.word(pts, k).'.dat' u ($1*1e3):($3/1e3) w lp ls k t word(pts, k) noenhanced
+# field pictures of the base point (particles coloured by pressure; dummies grey)
+unset title
+lc_x = real(system("awk -F, '$1==\"left_corner\" {print $2}' ".dir."/".base."/points.csv"))
+rc_x = real(system("awk -F, '$1==\"right_corner\" {print $2}' ".dir."/".base."/points.csv"))
+pv_y = real(system("awk -F, '$1==\"pivot\" {print $3}' ".dir."/".base."/points.csv"))
+set terminal pdfcairo enhanced color font "Helvetica,9" size 6.5in,2.6in linewidth 1.5
+set palette defined (0 "#313695", 0.25 "#74add1", 0.5 "#ffffbf", 0.75 "#f46d43", 1 "#a50026")
+set size ratio -1
+set xlabel "x [m]"
+set ylabel "y [m]"
+set cblabel "p [MPa]"
+set xrange [lc_x - 0.08 : rc_x + 0.08]
+set yrange [pv_y - 0.15 : pv_y + 0.12]
+do for [k=0:9] {
+  f = dir.'/field_'.k.'.dat'
+  if (system("[ -f ".f." ] && echo 1 || echo 0") eq "1") {
+    tt = system("awk 'NR==1 {for (i = 1; i <= NF; i++) if ($i == \"t_paper\") print $(i+2)}' ".f)
+    set output dir.'/field_'.k.'.pdf'
+    set title base." at t = ".tt." s (paper clock)" noenhanced
+    plot f u ($4 == 2 ? $1 : NaN):2 w p pt 5 ps 0.25 lc rgb "#999999" notitle, \
+         f u ($4 == 1 ? $1 : NaN):2:($3/1e6) w p pt 7 ps 0.25 lc palette notitle, \
+         f u ($4 == 0 ? $1 : NaN):2:($3/1e6) w p pt 5 ps 0.25 lc palette notitle
+  }
+}

@@ -1,0 +1,371 @@
+//! \file panel_collect.cpp
+//! \brief `slamsph panel-study ... --collect`: measures every point of an insulation-panel study and
+//! evaluates its checks (study.toml [checks.*], each with its tolerance and reason). Per point, on the
+//! paper's clock: kinematic events (the lowest point, the right dent and the left corner reaching the
+//! undisturbed water level), per probe the pulse (peak, time, impulse, 10-90 % rise, FWHM) and its
+//! noise, the trapped-air region between the dents (air volume and mean pressure from the snapshots).
+//! Writes OUT/peaks.dat, events.dat, bubble_<point>.dat, series_<point>.dat, field_<k>.dat and the
+//! LaTeX tables peaks.tex, events.tex, tier.tex for the validation report.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "app/panel_study.hpp"
+#include "app/validate_data.hpp"
+#include "cases/polygon_2d.hpp"
+#include "core/error.hpp"
+#include "harness/checks.hpp"
+#include "harness/latex.hpp"
+#include "io/table_reader.hpp"
+#include "run/case_spec.hpp"
+#include "run/runner.hpp"
+#include "version.hpp"
+
+namespace sph::app {
+
+namespace {
+namespace fs = std::filesystem;
+using validate::Curve;
+using validate::Pulse;
+using validate::Table;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct PointResult {
+  bool ok = false;
+  std::string status;
+  double t_contact = kNaN, t_right_dent = kNaN, t_left_corner = kNaN, v_contact = kNaN;  // paper clock [s], [m/s]
+  std::map<std::string, Pulse> pulse;   // per probe
+  std::map<std::string, double> noise;  // per probe, RMS of the fast content [Pa]
+  double V_max = kNaN, p_bubble_max = kNaN;  // trapped-air region: largest air volume after the right dent closes it [m^2], mean p [Pa]
+};
+
+std::map<std::string, Vec<2>> read_points(const fs::path& file) {
+  const Table t = validate::read_table(file.string());
+  std::map<std::string, Vec<2>> out;
+  // read_table keeps numbers only: the names come from the file itself, one per data row
+  std::ifstream in(file);
+  std::string line;
+  std::size_t row = 0;
+  bool names_seen = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!names_seen) {
+      names_seen = true;
+      continue;
+    }
+    if (row >= t.rows.size()) break;
+    out[line.substr(0, line.find(','))] = Vec<2>(t.rows[row][1], t.rows[row][2]);
+    ++row;
+  }
+  return out;
+}
+
+//! Body displacement (rigid, 2D) from bodies.csv: x(t) = x_c(t) + R(theta(t) - theta0) (x0 - x_c0).
+struct Trajectory {
+  std::vector<double> t, xc, yc, th, vy;
+  Vec<2> at(double tq, const Vec<2>& x0) const {
+    std::size_t k = 0;
+    while (k + 1 < t.size() && t[k + 1] <= tq) ++k;
+    const Vec<2> c0(xc.front(), yc.front());
+    return Vec<2>(xc[k], yc[k]) + cases::rotate_about(x0, c0, th[k] - th.front()) - c0;
+  }
+};
+
+//! First time (linear between samples) the point x0 of the body reaches height y_s, moving down; t_shift added.
+double crossing_time(const Trajectory& tr, const Vec<2>& x0, double y_s, double t_shift) {
+  for (std::size_t k = 1; k < tr.t.size(); ++k) {
+    const double a = tr.at(tr.t[k - 1], x0)[1] - y_s, b = tr.at(tr.t[k], x0)[1] - y_s;
+    if (a > 0 && b <= 0) return t_shift + tr.t[k - 1] + (tr.t[k] - tr.t[k - 1]) * a / (a - b);
+  }
+  return kNaN;
+}
+
+std::string f3(double v) { return harness::fmt(v, 3); }
+std::string f4(double v) { return harness::fmt(v, 4); }
+
+}  // namespace
+
+int collect_panel_study(const PanelStudy& s, const std::string& out) {
+  const run::CaseSpec base = run::load_case(s.case_file, {});
+  harness::CheckLog log(base.id);
+  const toml::table empty;
+  const toml::table& checks = s.toml["checks"].as_table() ? *s.toml["checks"].as_table() : empty;
+  std::map<std::string, PointResult> res;
+  std::ofstream events(fs::path(out) / "events.dat"), peaks(fs::path(out) / "peaks.dat");
+  events << "# slamsph panel-study " << base.id << ", tier " << s.tier << ", git " << kGitSha
+         << "\n# paper clock [s]: first contact (lowest point at the water level), right dent tip, left corner; v at contact [m/s];"
+            " trapped-air region: largest air area [m^2/m] and mean air pressure [Pa]\n"
+         << "# point U[m/s] deadrise[deg] t_contact t_right_dent t_left_corner v_contact V_bubble_max p_bubble_max\n";
+  peaks << "# slamsph panel-study " << base.id << ", tier " << s.tier << ", git " << kGitSha
+        << "\n# per point and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa]"
+           " (RMS of p minus its box average over " << s.noise_width << " s, after first contact)\n"
+        << "# point probe peak t_peak impulse rise fwhm noise\n";
+  for (const PanelPoint& p : s.points) {
+    PointResult r;
+    const fs::path dir = s.run_dir(out, p);
+    const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
+    r.status = run::cached_run_status(dir.string(), io::fnv1a_hex(run::resolved_text(spec)));
+    log.holds(p.name + ": run completed", r.status == "completed",
+              "every study point must have run to completion with the current configuration (run.json in " + dir.string() + ": " +
+                  (r.status.empty() ? std::string("none") : r.status) + ")");
+    if (r.status != "completed") {
+      res[p.name] = r;
+      continue;
+    }
+    r.ok = true;
+    const double t_skip = s.skipped_time(p);
+    const double dx = spec.run.dx;
+    const double y_s = std::floor(spec.geometry["water_depth"].value<double>().value() / dx + 1e-9) * dx;
+    const auto pts = read_points(dir / "points.csv");
+    const Table bodies = validate::read_table((dir / "bodies.csv").string());
+    Trajectory tr;
+    for (const auto& row : bodies.rows) {
+      tr.t.push_back(row[bodies.col("t")]);
+      tr.xc.push_back(row[bodies.col("x_c")]);
+      tr.yc.push_back(row[bodies.col("y_c")]);
+      tr.th.push_back(row[bodies.col("theta")]);
+      tr.vy.push_back(row[bodies.col("v_c")]);
+    }
+    r.t_contact = crossing_time(tr, pts.at("lowest"), y_s, t_skip);
+    if (pts.count("bubble_2")) r.t_right_dent = crossing_time(tr, pts.at("bubble_2"), y_s, t_skip);
+    r.t_left_corner = crossing_time(tr, pts.at("left_corner"), y_s, t_skip);
+    for (std::size_t k = 0; k + 1 < tr.t.size(); ++k)
+      if (tr.t[k] + t_skip <= r.t_contact) r.v_contact = -tr.vy[k];
+    // probes on the paper clock
+    const std::string probes_csv = (dir / "probes.csv").string();
+    std::ofstream ser(fs::path(out) / ("series_" + p.name + ".dat"));
+    ser << "# panel-study " << base.id << " point " << p.name << ": probe pressures [Pa] on the paper clock (t_run + " << t_skip
+        << " s), nan = dry, git " << kGitSha << "\n# t[s]";
+    std::vector<Curve> curves;
+    for (const auto& name : s.probes) {
+      Curve c = validate::read_probe(probes_csv, name);
+      for (auto& x : c.x) x += t_skip;
+      const validate::Window w{r.t_contact - 1e-3, 1e9};
+      r.pulse[name] = validate::pulse(c, w);
+      r.noise[name] = validate::noise_rms(c, r.t_contact, s.noise_width);
+      peaks << p.name << " " << name << " " << r.pulse[name].peak << " " << r.pulse[name].x_peak << " " << r.pulse[name].impulse << " "
+            << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << "\n";
+      curves.push_back(c);
+      ser << " p_" << name << "[Pa]";
+    }
+    ser << "\n";
+    for (std::size_t i = 0; !curves.empty() && i < curves[0].x.size(); ++i) {
+      ser << curves[0].x[i];
+      for (const auto& c : curves) ser << " " << c.y[i];
+      ser << "\n";
+    }
+    // trapped air between the dents, from the snapshots
+    std::ofstream bub(fs::path(out) / ("bubble_" + p.name + ".dat"));
+    bub << "# panel-study " << base.id << " point " << p.name << ": air in the region between the dents below the face (moves with the"
+           " panel), from the snapshots; area = sum rho0_air dx^2 / rho [m^2 per metre], git " << kGitSha
+        << "\n# t_paper[s] air_area[m^2] mean_air_p[Pa] n_air\n";
+    if (pts.count("bubble_0")) {
+      const double rho0_air = spec.phases.size() > 1 ? spec.phases[1].rho0 : kNaN;
+      const double t_close = std::isnan(r.t_right_dent) ? 1e9 : r.t_right_dent;
+      for (const auto& [t, path] : validate::snapshot_files(dir.string())) {
+        cases::Polygon2 quad;
+        for (int k = 0; k < 4; ++k) quad.v.push_back(tr.at(t, pts.at("bubble_" + std::to_string(k))));
+        const validate::Snapshot snap = validate::read_snapshot(path, t);
+        double V = 0, ps = 0;
+        long n = 0;
+        for (std::size_t i = 0; i < snap.phase.size(); ++i) {
+          if (static_cast<int>(snap.phase[i]) != 1 || !quad.inside(Vec<2>(snap.x[3 * i], snap.x[3 * i + 1]))) continue;
+          V += rho0_air * dx * dx / snap.rho[i];
+          ps += snap.p[i];
+          ++n;
+        }
+        const double tp = t + t_skip, pm = n > 0 ? ps / n : kNaN;
+        bub << tp << " " << V << " " << pm << " " << n << "\n";
+        if (tp >= t_close && n > 0) {
+          if (std::isnan(r.V_max) || V > r.V_max) r.V_max = V;
+          if (std::isnan(r.p_bubble_max) || pm > r.p_bubble_max) r.p_bubble_max = pm;
+        }
+      }
+      // field pictures of the base point at the paper's instants (nearest snapshot)
+      if (p.name == s.base_point) {
+        const auto files = validate::snapshot_files(dir.string());
+        for (std::size_t k = 0; k < s.field_times.size() && !files.empty(); ++k) {
+          std::size_t best = 0;
+          for (std::size_t i = 0; i < files.size(); ++i)
+            if (std::fabs(files[i].first + t_skip - s.field_times[k]) < std::fabs(files[best].first + t_skip - s.field_times[k])) best = i;
+          const validate::Snapshot snap = validate::read_snapshot(files[best].second, files[best].first);
+          std::ofstream fo(fs::path(out) / ("field_" + std::to_string(k) + ".dat"));
+          fo << "# panel-study " << base.id << " point " << p.name << ": particles at t_paper = " << files[best].first + t_skip
+             << " s (asked " << s.field_times[k] << " s), git " << kGitSha << "\n# x[m] y[m] p[Pa] phase(0 water, 1 air, 2 dummy)\n";
+          for (std::size_t i = 0; i < snap.phase.size(); ++i)
+            fo << snap.x[3 * i] << " " << snap.x[3 * i + 1] << " " << snap.p[i] << " " << snap.phase[i] << "\n";
+          for (std::size_t i = 0; i < snap.wall_x.size() / 3; ++i) fo << snap.wall_x[3 * i] << " " << snap.wall_x[3 * i + 1] << " nan 2\n";
+        }
+      }
+    }
+    events << p.name << " " << p.U << " " << p.deadrise << " " << r.t_contact << " " << r.t_right_dent << " " << r.t_left_corner << " "
+           << r.v_contact << " " << r.V_max << " " << r.p_bubble_max << "\n";
+    res[p.name] = r;
+  }
+
+  // ---- checks (study.toml [checks.*]) ----
+  io::TableReader ck(checks, "checks");
+  auto sub = [&](const std::string& name) -> const toml::table* { return ck.table(name, false); };
+  auto peak_of = [&](const std::string& pt, const std::string& probe) {
+    auto it = res.find(pt);
+    if (it == res.end()) throw InputError("study.toml [checks]: point \"" + pt + "\" is not a [[point]]");
+    if (!it->second.ok) return kNaN;
+    auto jt = it->second.pulse.find(probe);
+    if (jt == it->second.pulse.end()) throw InputError("study.toml [checks]: probe \"" + probe + "\" is not in study.probes");
+    return jt->second.peak;
+  };
+  for (const toml::table* t : ck.tables("peak")) {
+    io::TableReader r(*t, "checks.peak");
+    const std::string pt = r.string("point", std::nullopt), probe = r.string("probe", std::nullopt);
+    const double ref = r.real("reference", std::nullopt, 0.0, 1e12, true), tol = r.real("rel_tol", std::nullopt, 0.0, 10.0, true);
+    const std::string why = r.string("why", std::nullopt);
+    r.finish();
+    log.near_rel(pt + ": " + probe + " peak [Pa]", peak_of(pt, probe), ref, tol, why);
+  }
+  for (const toml::table* t : ck.tables("event")) {
+    io::TableReader r(*t, "checks.event");
+    const std::string pt = r.string("point", std::nullopt), what = r.choice("event", std::nullopt, {"contact", "right_dent", "left_corner", "peak"});
+    const std::string probe = what == "peak" ? r.string("probe", std::nullopt) : std::string();
+    const double ref = r.real("reference", std::nullopt, 0.0, 10.0), tol = r.real("abs_tol", std::nullopt, 0.0, 1.0, true);
+    const std::string why = r.string("why", std::nullopt);
+    r.finish();
+    const PointResult& q = res.at(pt);
+    const double v = what == "contact" ? q.t_contact : what == "right_dent" ? q.t_right_dent : what == "left_corner" ? q.t_left_corner
+                     : (q.ok ? q.pulse.at(probe).x_peak : kNaN);
+    log.near(pt + ": time of " + (what == "peak" ? probe + " peak" : what) + " [s]", v, ref, tol, why);
+  }
+  if (const toml::table* t = sub("largest")) {  // one probe has the largest peak of a point
+    io::TableReader r(*t, "checks.largest");
+    const std::string pt = r.string("point", std::nullopt), probe = r.string("probe", std::nullopt), why = r.string("why", std::nullopt);
+    r.finish();
+    double other = 0;
+    for (const auto& name : s.probes)
+      if (name != probe) other = std::max(other, peak_of(pt, name));
+    log.at_least(pt + ": " + probe + " peak / largest other probe peak", peak_of(pt, probe) / other, 1.0, why);
+  }
+  if (const toml::table* t = sub("bubble_probes")) {  // two probes in the bubble: close peaks, smooth, much smaller than a reference
+    io::TableReader r(*t, "checks.bubble_probes");
+    const std::string pt = r.string("point", std::nullopt), why = r.string("why", std::nullopt);
+    const std::vector<std::string> pair = r.strings("probes", {}, {});
+    const std::vector<std::string> rough = r.strings("rougher", {}, {});
+    const std::string ref = r.string("much_smaller_than", std::nullopt);
+    const double close = r.real("close_rel", std::nullopt, 0.0, 1.0, true), smaller = r.real("max_ratio", std::nullopt, 0.0, 1.0, true);
+    r.finish();
+    if (pair.size() != 2 || rough.empty())
+      throw InputError("checks.bubble_probes: probes must name two probes and rougher at least one");
+    const double a = peak_of(pt, pair[0]), b = peak_of(pt, pair[1]);
+    log.at_most(pt + ": |" + pair[0] + " - " + pair[1] + "| peak / the larger", std::fabs(a - b) / std::max(a, b), close, why);
+    log.at_most(pt + ": larger of " + pair[0] + ", " + pair[1] + " peaks / " + ref + " peak", std::max(a, b) / peak_of(pt, ref), smaller, why);
+    const PointResult& q = res.at(pt);
+    if (q.ok) {
+      double smooth = 0, rougher = 1e300;  // relative noise: noise / peak
+      for (const auto& n : pair) smooth = std::max(smooth, q.noise.at(n) / q.pulse.at(n).peak);
+      for (const auto& n : rough) rougher = std::min(rougher, q.noise.at(n) / q.pulse.at(n).peak);
+      log.at_most(pt + ": relative noise of " + pair[0] + ", " + pair[1] + " / that of the rougher probes", smooth / rougher, 1.0, why);
+    } else {
+      log.holds(pt + ": relative noise of the bubble probes (run missing)", false, why);
+    }
+  }
+  for (const toml::table* t : ck.tables("monotone")) {  // peaks increase along a list of points
+    io::TableReader r(*t, "checks.monotone");
+    const std::vector<std::string> pts = r.strings("points", {}, {}), probes = r.strings("probes", {}, {});
+    const std::string what = r.choice("quantity", std::string("peak"), {"peak", "bubble_area"});
+    const std::string label = r.string("label", std::nullopt), why = r.string("why", std::nullopt);
+    r.finish();
+    if (pts.size() < 2 || (what == "peak" && probes.empty()))
+      throw InputError("checks.monotone \"" + label + "\": needs at least two points (and probes for quantity = \"peak\")");
+    bool ok = true;
+    std::string seq;
+    if (what == "peak") {
+      for (const auto& probe : probes) {
+        seq += (seq.empty() ? "" : "; ") + probe + ":";
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+          seq += " " + f3(peak_of(pts[k], probe) / 1e6);
+          if (k > 0) ok = ok && peak_of(pts[k], probe) > peak_of(pts[k - 1], probe);
+        }
+      }
+      seq += " MPa";
+    } else {
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        seq += " " + f3(1e4 * res.at(pts[k]).V_max);
+        if (k > 0) ok = ok && res.at(pts[k]).V_max > res.at(pts[k - 1]).V_max;
+      }
+      seq += " cm^2";
+    }
+    log.holds(label + " (" + seq + ")", ok, why);
+  }
+  for (const toml::table* t : ck.tables("below")) {  // peak at point a below the one at point b
+    io::TableReader r(*t, "checks.below");
+    const std::string a = r.string("point", std::nullopt), b = r.string("than", std::nullopt), probe = r.string("probe", std::nullopt);
+    const std::string why = r.string("why", std::nullopt);
+    r.finish();
+    log.at_most(a + " / " + b + ": " + probe + " peak ratio", peak_of(a, probe) / peak_of(b, probe), 1.0, why);
+  }
+  for (const toml::table* t : ck.tables("velocity")) {  // kinematics of the start inference
+    io::TableReader r(*t, "checks.velocity");
+    const std::string pt = r.string("point", std::nullopt), why = r.string("why", std::nullopt);
+    const double ref = r.real("reference", std::nullopt, 0.0, 100.0, true), tol = r.real("rel_tol", std::nullopt, 0.0, 1.0, true);
+    r.finish();
+    log.near_rel(pt + ": panel speed at first contact [m/s]", res.at(pt).v_contact, ref, tol, why);
+  }
+
+  ck.finish();
+  {  // drop-in experimental data: compared when present, said to be absent otherwise (not a pass)
+    std::ofstream tex(fs::path(out) / "data.tex");
+    if (s.data.empty()) tex << "No experimental record is expected for this case (cases.md).\n";
+    for (const PanelData& d : s.data) {
+      if (!fs::exists(d.file)) {
+        tex << "Probe \\texttt{" << harness::latex_escape(d.probe) << "}: \\textbf{reference data not bundled} (\\texttt{"
+            << harness::latex_escape(d.file) << "} absent): no comparison with the experiment.\\par\n";
+        continue;
+      }
+      const Curve ref = validate::read_csv(d.file);
+      double ref_peak, ref_t;
+      validate::peak(ref, {-1e9, 1e9}, ref_peak, ref_t);
+      log.near_rel(s.base_point + ": " + d.probe + " peak vs experiment [Pa]", peak_of(s.base_point, d.probe), ref_peak, d.rel_tol, d.why);
+      tex << "Probe \\texttt{" << harness::latex_escape(d.probe) << "}: compared with \\texttt{" << harness::latex_escape(d.file) << "} (peak " << f3(ref_peak / 1e6) << "~MPa).\\par\n";
+    }
+  }
+
+  // ---- tables for the report ----
+  {
+    std::ofstream tex(fs::path(out) / "peaks.tex");
+    tex << "\\begin{tabular}{lrr";
+    for (std::size_t k = 0; k < s.probes.size(); ++k) tex << "r";
+    tex << "}\\toprule point & $U$ [m/s] & deadrise [$^\\circ$]";
+    for (const auto& n : s.probes) tex << " & " << n << " [MPa]";
+    tex << "\\\\\\midrule\n";
+    for (const PanelPoint& p : s.points) {
+      tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << p.U << " & " << p.deadrise;
+      for (const auto& n : s.probes) tex << " & " << (res.at(p.name).ok ? f3(res.at(p.name).pulse.at(n).peak / 1e6) : std::string("--"));
+      tex << "\\\\\n";
+    }
+    tex << "\\bottomrule\\end{tabular}\n";
+  }
+  {
+    std::ofstream tex(fs::path(out) / "events.tex");
+    tex << "\\begin{tabular}{lrrrrrr}\\toprule point & contact [ms] & right dent [ms] & left corner [ms] & $v$ at contact [m/s] & "
+           "air area max [cm$^2$] & air $p$ max [kPa]\\\\\\midrule\n";
+    for (const PanelPoint& p : s.points) {
+      const PointResult& q = res.at(p.name);
+      tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << f4(1e3 * q.t_contact) << " & " << f4(1e3 * q.t_right_dent) << " & " << f4(1e3 * q.t_left_corner)
+          << " & " << f3(q.v_contact) << " & " << f3(1e4 * q.V_max) << " & " << f3(q.p_bubble_max / 1e3) << "\\\\\n";
+    }
+    tex << "\\bottomrule\\end{tabular}\n";
+  }
+  {
+    const run::CaseSpec spec0 = run::load_case(s.case_file, s.overrides(s.points.front()));
+    std::ofstream t(fs::path(out) / "tier.tex");
+    t << "\\textbf{Tier \\texttt{" << s.tier << "}}: $\\Delta x = " << 1e3 * spec0.run.dx << "$~mm; the panel starts with its pivot "
+      << 1e3 * s.start_gap << "~mm above the water (the paper: " << 1e3 * s.start_height << "~mm), moving at the speed of a gravity-only fall from "
+      << "there; times are on the paper's clock. " << harness::latex_escape(s.tier_why) << "\n";
+  }
+  std::cout << "panel-study " << base.id << ": " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";
+  return log.failures() > 0 ? 1 : 0;
+}
+
+}  // namespace sph::app

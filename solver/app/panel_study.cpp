@@ -1,0 +1,193 @@
+//! \file panel_study.cpp
+//! \brief `slamsph panel-study DIR --tier T --out OUT [--list | --point NAME | --collect] [--threads N]`:
+//! the insulation-panel validations (cases.md §B, §C). DIR/study.toml lists study points (impact
+//! velocity U, deadrise); each point is an independent run of DIR/<case> in OUT/<point>/ with its own
+//! run.json (cached by configuration hash), so that a sweep runs as separate processes (--point, one
+//! per process: make validate -jN, GNU parallel, a job array). --collect measures every point and
+//! evaluates the checks; without --point or --collect the points run one after another, then collect.
+//!
+//! Start: the paper starts the panel with U at `start_height` (pivot above the water). A tier may start
+//! it lower, at `start_gap`, with the velocity of a gravity-only fall from start_height,
+//! v = sqrt(U^2 + 2 g (start_height - start_gap)); the skipped time (v - U)/g is added to the simulation
+//! clock, so every time reported is on the paper's clock (t_paper = t_run + t_skip). Each run ends
+//! `after_contact` after the gravity-only contact time (sqrt(U^2 + 2 g start_height) - U) / g.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "app/commands.hpp"
+#include "app/panel_study.hpp"
+#include "app/run_summary.hpp"
+#include "app/validate_data.hpp"
+#include "core/error.hpp"
+#include "io/table_reader.hpp"
+#include "run/runner.hpp"
+#include "version.hpp"
+
+namespace sph::app {
+
+namespace {
+namespace fs = std::filesystem;
+
+std::string num(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+}  // namespace
+
+PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
+  PanelStudy s;
+  s.dir = dir;
+  s.tier = tier;
+  s.toml = toml::parse_file((fs::path(dir) / "study.toml").string());
+  io::TableReader top(s.toml, "");
+  {
+    io::TableReader st(*top.table("study", true), "study");
+    st.string("driver", std::nullopt);
+    s.case_file = (fs::path(dir) / st.string("case", std::nullopt)).string();
+    s.start_height = st.real("start_height", std::nullopt, 0.0, 10.0, true);
+    s.probes = st.strings("probes", {}, {});
+    s.base_point = st.string("base_point", std::nullopt);
+    s.noise_width = st.real("noise_width", std::nullopt, 0.0, 1.0, true);
+    s.after_contact = st.real("after_contact", std::nullopt, 0.0, 10.0, true);
+    s.field_times = st.real_list("field_times", std::vector<Real>{}, 0.0, 10.0);
+    st.finish();
+  }
+  io::TableReader tiers(*top.table("tiers", true), "tiers");
+  io::TableReader tr(*tiers.table(tier, true), "tiers." + tier);
+  s.tier_set = tr.strings("set", {}, {});
+  s.start_gap = tr.real("start_gap", std::nullopt, 0.0, 10.0, true);
+  s.tier_why = tr.string("why", std::nullopt);
+  tr.finish();
+  for (const toml::table* p : top.tables("point")) {
+    io::TableReader r(*p, "point[" + std::to_string(s.points.size()) + "]");
+    PanelPoint pt;
+    pt.name = r.string("name", std::nullopt);
+    pt.U = r.real("velocity", std::nullopt, 0.0, 100.0, true);
+    pt.deadrise = r.real("deadrise_deg", std::nullopt, -45.0, 45.0);
+    pt.set = r.strings("set", {}, {});
+    r.finish();
+    for (const auto& q : s.points)
+      if (q.name == pt.name) throw InputError("study.toml: point name \"" + pt.name + "\" is used twice");
+    s.points.push_back(pt);
+  }
+  if (s.points.empty()) throw InputError("study.toml has no [[point]]");
+  for (const toml::table* d : top.tables("data")) {
+    io::TableReader r(*d, "data[" + std::to_string(s.data.size()) + "]");
+    PanelData pd;
+    pd.probe = r.string("probe", std::nullopt);
+    pd.file = r.string("file", std::nullopt);
+    pd.rel_tol = r.real("rel_tol", std::nullopt, 0.0, 10.0, true);
+    pd.why = r.string("why", std::nullopt);
+    r.finish();
+    if (std::find(s.probes.begin(), s.probes.end(), pd.probe) == s.probes.end())
+      throw InputError("study.toml: data.probe = \"" + pd.probe + "\" is not in study.probes");
+    s.data.push_back(pd);
+  }
+  if (s.start_gap > s.start_height)
+    throw InputError("study.toml: tiers." + tier + ".start_gap = " + num(s.start_gap) + " m is above study.start_height = " +
+                     num(s.start_height) + " m");
+  bool base_found = false;
+  for (const auto& q : s.points) base_found = base_found || q.name == s.base_point;
+  if (!base_found) throw InputError("study.toml: study.base_point = \"" + s.base_point + "\" is not a [[point]] name");
+  top.table("checks", false);  // read by the collect step
+  top.finish();
+  return s;
+}
+
+double PanelStudy::g() const { return 9.81; }
+
+double PanelStudy::start_velocity(const PanelPoint& p) const {
+  return std::sqrt(p.U * p.U + 2.0 * g() * (start_height - start_gap));
+}
+double PanelStudy::skipped_time(const PanelPoint& p) const { return (start_velocity(p) - p.U) / g(); }
+double PanelStudy::expected_contact(const PanelPoint& p) const {
+  return (std::sqrt(p.U * p.U + 2.0 * g() * start_height) - p.U) / g();
+}
+
+std::vector<std::string> PanelStudy::overrides(const PanelPoint& p) const {
+  std::vector<std::string> ov = tier_set;
+  ov.push_back("geometry.gap=" + num(start_gap));
+  ov.push_back("geometry.deadrise_deg=" + num(p.deadrise));
+  ov.push_back("body.0.velocity=[0.0, " + num(-start_velocity(p)) + "]");
+  ov.push_back("run.t_end=" + num(expected_contact(p) - skipped_time(p) + after_contact));
+  ov.insert(ov.end(), p.set.begin(), p.set.end());
+  return ov;
+}
+
+fs::path PanelStudy::run_dir(const std::string& out, const PanelPoint& p) const { return fs::path(out) / p.name; }
+
+void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, int threads) {
+  const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
+  const std::string hash = io::fnv1a_hex(run::resolved_text(spec));
+  const fs::path dir = s.run_dir(out, p);
+  if (run::cached_run_status(dir.string(), hash) == "completed") {
+    std::cout << "panel-study: " << p.name << " reused (" << dir.string() << ")" << std::endl;
+    return;
+  }
+  run::RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.threads = threads;
+  opt.quiet = true;
+  std::cout << "panel-study: running " << p.name << " (U = " << p.U << " m/s, deadrise " << p.deadrise << " deg, dx = " << spec.run.dx
+            << " m, start " << s.start_gap << " m above the water at " << s.start_velocity(p) << " m/s)" << std::endl;
+  run::run_case(spec, opt);
+  write_run_summary(opt.out_dir);
+}
+
+int run_panel_study(const Args& args) {
+  std::string dir, tier = "default", out, point;
+  bool list = false, collect = false;
+  int threads = 0;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    auto value = [&] {
+      if (i + 1 >= args.size()) throw InputError(args[i] + " needs a value");
+      return args[++i];
+    };
+    if (args[i] == "--tier") tier = value();
+    else if (args[i] == "--out") out = value();
+    else if (args[i] == "--threads") threads = std::atoi(value().c_str());
+    else if (args[i] == "--point") point = value();
+    else if (args[i] == "--list") list = true;
+    else if (args[i] == "--collect") collect = true;
+    else if (args[i] == "--help") {
+      std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N]\n"
+                   "  --list     print the study points, one per line\n"
+                   "  --point P  run point P only (its own folder OUT/P with run.json; cached by configuration hash)\n"
+                   "  --collect  measure every point run so far and evaluate the checks (points not run fail)\n"
+                   "  (neither)  run every point, one after another, then collect\n";
+      return 0;
+    } else if (dir.empty()) dir = args[i];
+    else throw InputError("unexpected argument '" + args[i] + "'");
+  }
+  if (dir.empty()) throw InputError("usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect]");
+  if (tier != "default" && tier != "paper") throw InputError("--tier " + tier + " is not allowed (default|paper)");
+  const PanelStudy s = read_panel_study(dir, tier);
+  if (list) {
+    for (const auto& p : s.points) std::cout << p.name << "\n";
+    return 0;
+  }
+  if (out.empty()) throw InputError("panel-study needs --out OUT");
+  fs::create_directories(out);
+  if (!point.empty()) {
+    for (const auto& p : s.points)
+      if (p.name == point) {
+        run_panel_point(s, p, out, threads);
+        return 0;
+      }
+    std::string names;
+    for (const auto& p : s.points) names += (names.empty() ? "" : ", ") + p.name;
+    throw InputError("--point " + point + " is not a point of " + dir + "/study.toml (its points: " + names + ")");
+  }
+  if (!collect)
+    for (const auto& p : s.points) run_panel_point(s, p, out, threads);
+  return collect_panel_study(s, out);
+}
+
+}  // namespace sph::app

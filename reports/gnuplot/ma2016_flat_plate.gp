@@ -7,13 +7,16 @@ dry = system("awk '$1==\"noair\" {printf \"noair_l%g_dx%g\", $2, $3}' ".dir."/me
 set output dir.'/force.pdf'
 set xlabel "t - t_0 [ms]  (t_0: the plate bottom reaches the still-water level)"
 set ylabel "vertical force on the plate F_y x span [kN]"
-plot dir.'/'.air.'/series.dat' u ($1*1e3):($2/1e3) w l ls 1 t 'with air', \
-     dir.'/'.dry.'/series.dat' u ($1*1e3):($2/1e3) w l ls 2 t 'without air'
+fcmd = "plot dir.'/'.air.'/series.dat' u ($1*1e3):($2/1e3) w l ls 1 t 'with air', dir.'/'.dry.'/series.dat' u ($1*1e3):($2/1e3) w l ls 2 t 'without air'"
+if (system("[ -f ".dir."/exp_force.dat ] && echo 1 || echo 0") eq "1") fcmd = fcmd.", dir.'/exp_force.dat' u ($1*1e3):($2/1e3) w p ls 3 t 'experiment'"
+eval(fcmd)
 set output dir.'/pressure.pdf'
 set ylabel "pressure at the plate centre [MPa]"
-plot dir.'/'.air.'/pressure.dat' u ($1*1e3):($2/1e6) w l ls 1 t 'with air', \
-     dir.'/'.dry.'/pressure.dat' u ($1*1e3):($2/1e6) w l ls 2 t 'without air', \
-     2.0772 w l ls 9 t 'exact 1D piston value 1.030 {/Symbol r}cU'
+# drop-in experimental records: exp_<series>.dat, written by flat-plate-study when data/experiments/ma2016/ holds them
+has_p = system("[ -f ".dir."/exp_pressure_centre.dat ] && echo 1 || echo 0") eq "1"
+pcmd = "plot dir.'/'.air.'/pressure.dat' u ($1*1e3):($2/1e6) w l ls 1 t 'with air', dir.'/'.dry.'/pressure.dat' u ($1*1e3):($2/1e6) w l ls 2 t 'without air', 2.0772 w l ls 9 t 'exact 1D piston value 1.030 {/Symbol r}cU'"
+if (has_p) pcmd = pcmd.", dir.'/exp_pressure_centre.dat' u ($1*1e3):($2/1e6) w p ls 3 t 'experiment'"
+eval(pcmd)
 set output dir.'/velocity.pdf'
 set ylabel "plate velocity [m/s]"
 plot dir.'/'.air.'/series.dat' u ($1*1e3):3 w l ls 1 t 'with air', dir.'/'.dry.'/series.dat' u ($1*1e3):3 w l ls 2 t 'without air'

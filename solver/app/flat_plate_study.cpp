@@ -19,6 +19,7 @@
 #include "core/error.hpp"
 #include "harness/checks.hpp"
 #include "harness/convergence.hpp"
+#include "harness/latex.hpp"
 #include "io/table_reader.hpp"
 #include "run/runner.hpp"
 #include "version.hpp"
@@ -60,6 +61,7 @@ Metrics run_and_measure(const std::string& case_file, const std::vector<std::str
   spec = run::load_case(case_file, ov);
   const std::string hash = io::fnv1a_hex(run::resolved_text(spec));
   const bool cached = run::cached_run_status(out.string(), hash) == "completed";
+  validate::mark_used(out.string());
   if (!cached) {
     run::RunOptions opt;
     opt.out_dir = out.string();
@@ -313,6 +315,33 @@ int run_flat_plate_study(const Args& args) {
     row("multiphase shifting (the case)", air);
     row("no shifting", off);
     tex << "\\bottomrule\\end{tabular}\n";
+  }
+  // 5. drop-in experimental data (cases.md): compared when the file is present, "not bundled" otherwise
+  {
+    std::ofstream tex(fs::path(out) / "data.tex");
+    for (const toml::table* d : top.tables("data")) {
+      io::TableReader r(*d, "data");
+      const std::string series = r.choice("series", std::nullopt, {"pressure_centre", "force"});
+      const std::string file = r.string("file", std::nullopt);
+      const double tol = r.real("rel_tol", std::nullopt, 0.0, 10.0, true);
+      const std::string why = r.string("why", std::nullopt);
+      r.finish();
+      if (!fs::exists(file)) {
+        tex << "\\texttt{" << harness::latex_escape(series) << "}: \\textbf{reference data not bundled} (\\texttt{"
+            << harness::latex_escape(file) << "} absent): no comparison with the experiment.\\par\n";
+        continue;
+      }
+      const validate::Curve ref = validate::read_csv(file);
+      double ref_peak, ref_t;
+      validate::peak(ref, {-1e9, 1e9}, ref_peak, ref_t);
+      const double sim_peak = series == "force" ? air.F_peak : air.p_peak;
+      log.near_rel("air, dx = " + harness::fmt(dx) + ": peak " + series + " vs experiment", sim_peak, ref_peak, tol, why);
+      tex << "\\texttt{" << harness::latex_escape(series) << "}: compared with \\texttt{" << harness::latex_escape(file) << "}.\\par\n";
+      std::ofstream e(fs::path(out) / ("exp_" + series + ".dat"));  // for the figures: whitespace columns, provenance kept
+      for (const auto& hline : ref.header) e << hline << "\n";
+      e << "# " << ref.x_name << " " << ref.y_name << "\n";
+      for (std::size_t k = 0; k < ref.x.size(); ++k) e << ref.x[k] << " " << ref.y[k] << "\n";
+    }
   }
   top.finish();
   std::cout << "flat-plate-study " << base.id << ": " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";

@@ -127,6 +127,7 @@ void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string
   const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
   const std::string hash = io::fnv1a_hex(run::resolved_text(spec));
   const fs::path dir = s.run_dir(out, p);
+  validate::mark_used(dir.string());
   if (run::cached_run_status(dir.string(), hash) == "completed") {
     std::cout << "panel-study: " << p.name << " reused (" << dir.string() << ")" << std::endl;
     return;

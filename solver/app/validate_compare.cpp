@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 CachedRun run_cached(const run::CaseSpec& spec, const fs::path& run_dir, run::RunOptions opt) {
   CachedRun r;
   r.hash = io::fnv1a_hex(run::resolved_text(spec));
+  validate::mark_used(run_dir.string());
   r.status = run::cached_run_status(run_dir.string(), r.hash);
   r.reused = !r.status.empty();
   if (r.reused) {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "version.hpp"
 
 namespace sph::app::validate {
 
@@ -102,6 +103,11 @@ Curve read_csv(const std::string& path) {
 Curve read_probe(const std::string& probes_csv, const std::string& probe) {
   const Table t = read_table(probes_csv);
   return curve(t, 0, t.col("p_" + probe + "[Pa]"));
+}
+
+void mark_used(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::ofstream((std::filesystem::path(dir) / "used.stamp").string()) << "used by a validation driver at git " << kGitSha << "\n";
 }
 
 std::vector<std::pair<double, std::string>> snapshot_files(const std::string& run_dir) {

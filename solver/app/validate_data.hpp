@@ -32,6 +32,9 @@ struct Table {
   std::size_t col(const std::string& prefix) const;
 };
 Table read_table(const std::string& path);
+//! Touches DIR/used.stamp: a validation driver used (ran or reused) this run folder now, so that the
+//! report's stale-result list (scripts/validate) ignores folders no current configuration uses.
+void mark_used(const std::string& dir);
 //! The particle snapshots particles_*.h5 of a run: (time, path), sorted by time.
 std::vector<std::pair<double, std::string>> snapshot_files(const std::string& run_dir);
 //! The fields of one snapshot the analyses use: positions as x,y,z triples [m], gauge pressure [Pa],

@@ -10,7 +10,8 @@
 //! it lower, at `start_gap`, with the velocity of a gravity-only fall from start_height,
 //! v = sqrt(U^2 + 2 g (start_height - start_gap)); the skipped time (v - U)/g is added to the simulation
 //! clock, so every time reported is on the paper's clock (t_paper = t_run + t_skip). Each run ends
-//! `after_contact` after the gravity-only contact time (sqrt(U^2 + 2 g start_height) - U) / g.
+//! after_contact_fall / U after the gravity-only contact time (sqrt(U^2 + 2 g start_height) - U) / g:
+//! the same fall past contact at every velocity (a slower panel takes longer over the same events).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -55,7 +56,7 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
     s.probes = st.strings("probes", {}, {});
     s.base_point = st.string("base_point", std::nullopt);
     s.noise_width = st.real("noise_width", std::nullopt, 0.0, 1.0, true);
-    s.after_contact = st.real("after_contact", std::nullopt, 0.0, 10.0, true);
+    s.after_contact = st.real("after_contact_fall", std::nullopt, 0.0, 10.0, true);
     s.field_times = st.real_list("field_times", std::vector<Real>{}, 0.0, 10.0);
     st.finish();
   }
@@ -116,7 +117,7 @@ std::vector<std::string> PanelStudy::overrides(const PanelPoint& p) const {
   ov.push_back("geometry.gap=" + num(start_gap));
   ov.push_back("geometry.deadrise_deg=" + num(p.deadrise));
   ov.push_back("body.0.velocity=[0.0, " + num(-start_velocity(p)) + "]");
-  ov.push_back("run.t_end=" + num(expected_contact(p) - skipped_time(p) + after_contact));
+  ov.push_back("run.t_end=" + num(expected_contact(p) - skipped_time(p) + after_contact / p.U));
   ov.insert(ov.end(), p.set.begin(), p.set.end());
   return ov;
 }

@@ -28,7 +28,7 @@ struct PanelStudy {
   toml::table toml;
   double start_height = 0;  //!< the paper's start: pivot above the water [m] (INFER)
   double start_gap = 0;     //!< this tier's start [m]
-  double after_contact = 0; //!< each run ends this long after the gravity-only contact time [s]
+  double after_contact = 0; //!< fall past the contact at which each run ends (after_contact_fall) [m]
   double noise_width = 0;   //!< box width of the noise measure [s]
   std::vector<double> field_times;  //!< paper-clock instants of the field pictures [s]
   std::vector<std::string> tier_set, probes;

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/study_cli.hpp"
 #include "app/run_summary.hpp"
 #include "app/validate_data.hpp"
 #include "core/error.hpp"
@@ -171,24 +172,14 @@ void gci(const std::vector<double>& h, const std::vector<double>& f, double& p, 
 }  // namespace
 
 int run_flat_plate_study(const Args& args) {
-  std::string dir, tier = "default", out;
-  int threads = 0;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    auto value = [&] {
-      if (i + 1 >= args.size()) throw InputError(args[i] + " needs a value");
-      return args[++i];
-    };
-    if (args[i] == "--tier") tier = value();
-    else if (args[i] == "--out") out = value();
-    else if (args[i] == "--threads") threads = std::atoi(value().c_str());
-    else if (args[i] == "--help") {
-      std::cout << "usage: slamsph flat-plate-study DIR --tier default|paper --out OUT [--threads N]\n";
-      return 0;
-    } else if (dir.empty()) dir = args[i];
-    else throw InputError("unexpected argument '" + args[i] + "'");
+  const StudyCli cli = parse_study_cli(args, "flat-plate-study");
+  if (cli.help) {
+    std::cout << "usage: slamsph flat-plate-study DIR --tier default|paper --out OUT [--threads N]\n";
+    return 0;
   }
-  if (dir.empty() || out.empty()) throw InputError("usage: slamsph flat-plate-study DIR --tier default|paper --out OUT");
-  if (tier != "default" && tier != "paper") throw InputError("--tier " + tier + " is not allowed (default|paper)");
+  if (cli.out.empty()) throw InputError("usage: slamsph flat-plate-study DIR --tier default|paper --out OUT");
+  const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
+  const int threads = cli.threads;
   const toml::table study = toml::parse_file((fs::path(dir) / "study.toml").string());
   io::TableReader top(study, "");
   const std::string case_file = (fs::path(dir) / io::TableReader(*top.table("study", true), "study").string("case", std::nullopt)).string();

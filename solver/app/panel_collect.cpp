@@ -6,6 +6,7 @@
 //! noise, the trapped-air region between the dents (air volume and mean pressure from the snapshots).
 //! Writes OUT/peaks.dat, events.dat, bubble_<point>.dat, series_<point>.dat, field_<k>.dat and the
 //! LaTeX tables peaks.tex, events.tex, tier.tex for the validation report.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -44,41 +45,30 @@ struct PointResult {
 };
 
 std::map<std::string, Vec<2>> read_points(const fs::path& file) {
-  const Table t = validate::read_table(file.string());
   std::map<std::string, Vec<2>> out;
-  // read_table keeps numbers only: the names come from the file itself, one per data row
-  std::ifstream in(file);
-  std::string line;
-  std::size_t row = 0;
-  bool names_seen = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!names_seen) {
-      names_seen = true;
-      continue;
-    }
-    if (row >= t.rows.size()) break;
-    out[line.substr(0, line.find(','))] = Vec<2>(t.rows[row][1], t.rows[row][2]);
-    ++row;
-  }
+  for (const auto& [name, xy] : validate::read_points(file.string())) out[name] = Vec<2>(xy.first, xy.second);
   return out;
 }
 
 //! Body displacement (rigid, 2D) from bodies.csv: x(t) = x_c(t) + R(theta(t) - theta0) (x0 - x_c0).
 struct Trajectory {
   std::vector<double> t, xc, yc, th, vy;
-  Vec<2> at(double tq, const Vec<2>& x0) const {
-    std::size_t k = 0;
-    while (k + 1 < t.size() && t[k + 1] <= tq) ++k;
+  //! Position at sample k of the body point that was at x0 at the first sample.
+  Vec<2> at_sample(std::size_t k, const Vec<2>& x0) const {
     const Vec<2> c0(xc.front(), yc.front());
     return Vec<2>(xc[k], yc[k]) + cases::rotate_about(x0, c0, th[k] - th.front()) - c0;
+  }
+  //! The same at time tq (the last sample at or before it).
+  Vec<2> at(double tq, const Vec<2>& x0) const {
+    const auto it = std::upper_bound(t.begin(), t.end(), tq);
+    return at_sample(it == t.begin() ? 0 : static_cast<std::size_t>(it - t.begin()) - 1, x0);
   }
 };
 
 //! First time (linear between samples) the point x0 of the body reaches height y_s, moving down; t_shift added.
 double crossing_time(const Trajectory& tr, const Vec<2>& x0, double y_s, double t_shift) {
   for (std::size_t k = 1; k < tr.t.size(); ++k) {
-    const double a = tr.at(tr.t[k - 1], x0)[1] - y_s, b = tr.at(tr.t[k], x0)[1] - y_s;
+    const double a = tr.at_sample(k - 1, x0)[1] - y_s, b = tr.at_sample(k, x0)[1] - y_s;
     if (a > 0 && b <= 0) return t_shift + tr.t[k - 1] + (tr.t[k] - tr.t[k - 1]) * a / (a - b);
   }
   return kNaN;
@@ -244,8 +234,10 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
     const std::string pt = r.string("point", std::nullopt), probe = r.string("probe", std::nullopt), why = r.string("why", std::nullopt);
     r.finish();
     double other = 0;
+    int n_other = 0;
     for (const auto& name : s.probes)
-      if (name != probe) other = std::max(other, peak_of(pt, name));
+      if (name != probe) other = std::max(other, peak_of(pt, name)), ++n_other;
+    if (n_other == 0) throw InputError("checks.largest: study.probes holds no probe other than \"" + probe + "\"");
     log.at_least(pt + ": " + probe + " peak / largest other probe peak", peak_of(pt, probe) / other, 1.0, why);
   }
   if (const toml::table* t = sub("bubble_probes")) {  // two probes in the bubble: close peaks, smooth, much smaller than a reference

@@ -21,6 +21,7 @@
 #include <map>
 
 #include "app/commands.hpp"
+#include "app/study_cli.hpp"
 #include "app/panel_study.hpp"
 #include "app/run_summary.hpp"
 #include "app/validate_data.hpp"
@@ -54,6 +55,7 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
     s.case_file = (fs::path(dir) / st.string("case", std::nullopt)).string();
     s.start_height = st.real("start_height", std::nullopt, 0.0, 10.0, true);
     s.probes = st.strings("probes", {}, {});
+    if (s.probes.empty()) throw InputError("study.toml: study.probes must name the probes to measure (the case's [[probe]] names)");
     s.base_point = st.string("base_point", std::nullopt);
     s.noise_width = st.real("noise_width", std::nullopt, 0.0, 1.0, true);
     s.after_contact = st.real("after_contact_fall", std::nullopt, 0.0, 10.0, true);
@@ -97,19 +99,23 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
   bool base_found = false;
   for (const auto& q : s.points) base_found = base_found || q.name == s.base_point;
   if (!base_found) throw InputError("study.toml: study.base_point = \"" + s.base_point + "\" is not a [[point]] name");
+  {  // the fall kinematics use the case's own gravity
+    const run::CaseSpec base = run::load_case(s.case_file, {});
+    s.g = -base.gravity[1];
+    if (!(s.g > 0)) throw InputError(s.case_file + ": panel-study needs gravity pointing down (gravity.g[1] < 0)");
+  }
   top.table("checks", false);  // read by the collect step
   top.finish();
   return s;
 }
 
-double PanelStudy::g() const { return 9.81; }
 
 double PanelStudy::start_velocity(const PanelPoint& p) const {
-  return std::sqrt(p.U * p.U + 2.0 * g() * (start_height - start_gap));
+  return std::sqrt(p.U * p.U + 2.0 * g * (start_height - start_gap));
 }
-double PanelStudy::skipped_time(const PanelPoint& p) const { return (start_velocity(p) - p.U) / g(); }
+double PanelStudy::skipped_time(const PanelPoint& p) const { return (start_velocity(p) - p.U) / g; }
 double PanelStudy::expected_contact(const PanelPoint& p) const {
-  return (std::sqrt(p.U * p.U + 2.0 * g() * start_height) - p.U) / g();
+  return (std::sqrt(p.U * p.U + 2.0 * g * start_height) - p.U) / g;
 }
 
 std::vector<std::string> PanelStudy::overrides(const PanelPoint& p) const {
@@ -144,32 +150,19 @@ void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string
 }
 
 int run_panel_study(const Args& args) {
-  std::string dir, tier = "default", out, point;
-  bool list = false, collect = false;
-  int threads = 0;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    auto value = [&] {
-      if (i + 1 >= args.size()) throw InputError(args[i] + " needs a value");
-      return args[++i];
-    };
-    if (args[i] == "--tier") tier = value();
-    else if (args[i] == "--out") out = value();
-    else if (args[i] == "--threads") threads = std::atoi(value().c_str());
-    else if (args[i] == "--point") point = value();
-    else if (args[i] == "--list") list = true;
-    else if (args[i] == "--collect") collect = true;
-    else if (args[i] == "--help") {
-      std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N]\n"
-                   "  --list     print the study points, one per line\n"
-                   "  --point P  run point P only (its own folder OUT/P with run.json; cached by configuration hash)\n"
-                   "  --collect  measure every point run so far and evaluate the checks (points not run fail)\n"
-                   "  (neither)  run every point, one after another, then collect\n";
-      return 0;
-    } else if (dir.empty()) dir = args[i];
-    else throw InputError("unexpected argument '" + args[i] + "'");
+  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point"}, {"--list", "--collect"});
+  if (cli.help) {
+    std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N]\n"
+                 "  --list     print the study points, one per line\n"
+                 "  --point P  run point P only (its own folder OUT/P with run.json; cached by configuration hash)\n"
+                 "  --collect  measure every point run so far and evaluate the checks (points not run fail)\n"
+                 "  (neither)  run every point, one after another, then collect\n";
+    return 0;
   }
-  if (dir.empty()) throw InputError("usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect]");
-  if (tier != "default" && tier != "paper") throw InputError("--tier " + tier + " is not allowed (default|paper)");
+  const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
+  const std::string point = cli.values.count("--point") ? cli.values.at("--point") : std::string();
+  const bool list = cli.flags.count("--list") > 0, collect = cli.flags.count("--collect") > 0;
+  const int threads = cli.threads;
   const PanelStudy s = read_panel_study(dir, tier);
   if (list) {
     for (const auto& p : s.points) std::cout << p.name << "\n";

@@ -28,6 +28,7 @@ struct PanelStudy {
   toml::table toml;
   double start_height = 0;  //!< the paper's start: pivot above the water [m] (INFER)
   double start_gap = 0;     //!< this tier's start [m]
+  double g = 0;             //!< |gravity| of the case [m/s^2]
   double after_contact = 0; //!< fall past the contact at which each run ends (after_contact_fall) [m]
   double noise_width = 0;   //!< box width of the noise measure [s]
   std::vector<double> field_times;  //!< paper-clock instants of the field pictures [s]
@@ -35,7 +36,6 @@ struct PanelStudy {
   std::vector<PanelPoint> points;
   std::vector<PanelData> data;
 
-  double g() const;
   double start_velocity(const PanelPoint& p) const;
   double skipped_time(const PanelPoint& p) const;
   double expected_contact(const PanelPoint& p) const;  //!< gravity-only contact time, paper clock [s]

@@ -23,19 +23,6 @@ std::string js(double v) {
   return o.str();
 }
 
-//! The y of point `name` in points.csv (NaN when absent).
-double point_y(const fs::path& file, const std::string& name) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(name + ",", 0) == 0) {
-      std::istringstream s(line.substr(name.size() + 1));
-      double x, y;
-      char comma;
-      if (s >> x >> comma >> y) return y;
-    }
-  return NAN;
-}
 }  // namespace
 
 void write_run_summary(const std::string& out_dir) {
@@ -58,7 +45,10 @@ void write_run_summary(const std::string& out_dir) {
     const validate::Table t = validate::read_table((out / "bodies.csv").string());
     const std::size_t c_y = t.col("y_c");
     // the first body's rows: bodies.csv interleaves one row per body and sample
-    const double y_low = point_y(out / "points.csv", "lowest"), y_water = point_y(out / "points.csv", "water_level");
+    const auto pts = fs::exists(out / "points.csv") ? validate::read_points((out / "points.csv").string())
+                                                    : std::map<std::string, std::pair<double, double>>{};
+    const double y_low = pts.count("lowest") ? pts.at("lowest").second : NAN;
+    const double y_water = pts.count("water_level") ? pts.at("water_level").second : NAN;
     std::vector<std::size_t> first;
     for (std::size_t i = 0; i < t.rows.size(); ++i)
       if (i == 0 || t.rows[i][0] != t.rows[i - 1][0]) first.push_back(i);

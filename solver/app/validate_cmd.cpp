@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/study_cli.hpp"
 #include "app/validate_compare.hpp"
 #include "app/validate_data.hpp"
 #include "core/error.hpp"
@@ -83,36 +84,18 @@ void only_keys(const toml::table& t, const std::string& where, const std::vector
 }  // namespace
 
 int run_validate_case(const Args& args) {
-  std::string dir, out, tier = "default";
-  run::RunOptions opt;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    auto value = [&](const std::string& o) {
-      if (i + 1 >= args.size()) throw InputError(o + " needs a value");
-      return args[++i];
-    };
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << "usage: slamsph validate-case DIR [--tier default|paper] --out OUT [--threads N] [--quiet]\n"
-                   "  runs DIR/case.toml at the tier of DIR/checks.toml into OUT/run (cached by configuration hash),\n"
-                   "  writes OUT/sim_*.dat, exp_*.dat, metrics.tex, run_info.tex and check records ($SLAMSPH_CHECK_DIR)\n";
-      return 0;
-    } else if (a == "--out" || a == "-o") out = value(a);
-    else if (a == "--tier") tier = value(a);
-    else if (a == "--threads") {
-      const std::string v = value(a);
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || n < 1 || n > 1024)
-        throw InputError("--threads " + v + " is not allowed (an integer from 1 to 1024)");
-      opt.threads = static_cast<int>(n);
-    }
-    else if (a == "--quiet" || a == "-q") opt.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "' (see slamsph validate-case --help)");
-    else if (dir.empty()) dir = a;
-    else throw InputError("unexpected argument '" + a + "'");
+  const StudyCli cli = parse_study_cli(args, "validate-case");
+  if (cli.help) {
+    std::cout << "usage: slamsph validate-case DIR [--tier default|paper] --out OUT [--threads N] [--quiet]\n"
+                 "  runs DIR/case.toml at the tier of DIR/checks.toml into OUT/run (cached by configuration hash),\n"
+                 "  writes OUT/sim_*.dat, exp_*.dat, metrics.tex, run_info.tex and check records ($SLAMSPH_CHECK_DIR)\n";
+    return 0;
   }
-  if (dir.empty() || out.empty()) throw InputError("usage: slamsph validate-case DIR --out OUT (see --help)");
-  if (tier != "default" && tier != "paper") throw InputError("--tier " + tier + " is not allowed (default|paper)");
+  if (cli.out.empty()) throw InputError("usage: slamsph validate-case DIR --out OUT (see --help)");
+  const std::string &dir = cli.dir, &out = cli.out, &tier = cli.tier;
+  run::RunOptions opt;
+  opt.threads = cli.threads;
+  opt.quiet = cli.quiet;
 
   // ---- checks.toml: tier overrides, scaling, series, checks ----
   const fs::path checks_path = fs::path(dir) / "checks.toml";

@@ -105,6 +105,25 @@ Curve read_probe(const std::string& probes_csv, const std::string& probe) {
   return curve(t, 0, t.col("p_" + probe + "[Pa]"));
 }
 
+std::map<std::string, std::pair<double, double>> read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read " + path);
+  std::map<std::string, std::pair<double, double>> out;
+  std::string line;
+  bool names_seen = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!names_seen) {  // the column line
+      names_seen = true;
+      continue;
+    }
+    const auto f = split(line, ',');
+    if (f.size() < 3) throw InputError(path + ": the row '" + line + "' needs a name and two coordinates");
+    out[f[0]] = {std::strtod(f[1].c_str(), nullptr), std::strtod(f[2].c_str(), nullptr)};
+  }
+  return out;
+}
+
 void mark_used(const std::string& dir) {
   std::filesystem::create_directories(dir);
   std::ofstream((std::filesystem::path(dir) / "used.stamp").string()) << "used by a validation driver at git " << kGitSha << "\n";

@@ -6,6 +6,7 @@
 //! abscissae (simulation interpolated with gsl_interp_linear).
 #pragma once
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +33,9 @@ struct Table {
   std::size_t col(const std::string& prefix) const;
 };
 Table read_table(const std::string& path);
+//! The builder's named points of a run (OUT/points.csv, written by the runner): name -> (x, y) [m]
+//! (2D; the z column of a 3D file is ignored).
+std::map<std::string, std::pair<double, double>> read_points(const std::string& path);
 //! Touches DIR/used.stamp: a validation driver used (ran or reused) this run folder now, so that the
 //! report's stale-result list (scripts/validate) ignores folders no current configuration uses.
 void mark_used(const std::string& dir);

@@ -153,7 +153,6 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
       if (local.distance(xi) <= shell * dx) s.walls.add(x, 0, k_body, x - centre);
     }
   RigidBody<2> body = make_body<2>(spec, k_body, centre);
-  body.theta = 0.0;  // the dummies' offsets r0 already carry the deadrise
   if (body.inertia <= 0.0) {
     Real I = 0;
     for (const auto& x : solid) I += (x - centre).squaredNorm();

@@ -53,6 +53,7 @@ std::string where(const Vec<D>& x) {
 template <int D>
 Simulation<D>::Simulation(const run::CaseSpec& spec, Scene<D> scene)
     : spec_(spec),
+      per_phase_dummy_(spec.numerics.dummy_pressure == "per_phase"),
       fluid_(std::move(scene.fluid)),
       walls_(std::move(scene.walls)),
       bodies_(std::move(scene.bodies)),
@@ -213,8 +214,7 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   walls_.set_time(t);
   place_body_dummies();
   const Vec<D> g = gravity(t);
-  if (walls_.size() > 0) physics::wall_dummy_pressure(walls_, fluid_, wall_cells_, fluid_cells_, W_, g, eos_,
-                                                           spec_.numerics.dummy_pressure == "per_phase");
+  if (walls_.size() > 0) physics::wall_dummy_pressure(walls_, fluid_, wall_cells_, fluid_cells_, W_, g, eos_, per_phase_dummy_);
   const auto t1 = Clock::now();
   drho.resize(fluid_.x.size());
   du.resize(fluid_.x.size());

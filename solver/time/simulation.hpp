@@ -86,6 +86,7 @@ class Simulation {
   void classify_surface();
 
   run::CaseSpec spec_;
+  bool per_phase_dummy_;  //!< numerics.dummy_pressure == "per_phase", decided once
   Fluid<D> fluid_;
   Walls<D> walls_;
   std::vector<RigidBody<D>> bodies_, bodies0_;

@@ -1,0 +1,46 @@
+//! \file study_cli.cpp
+//! \brief The validation drivers' command line (see study_cli.hpp).
+#include "app/study_cli.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "core/error.hpp"
+
+namespace sph::app {
+
+StudyCli parse_study_cli(const Args& args, const std::string& command, const std::vector<std::string>& value_options,
+                         const std::vector<std::string>& flag_options) {
+  StudyCli c;
+  auto known = [](const std::vector<std::string>& list, const std::string& a) { return std::find(list.begin(), list.end(), a) != list.end(); };
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&] {
+      if (i + 1 >= args.size()) throw InputError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      c.help = true;
+      return c;
+    } else if (a == "--out" || a == "-o") c.out = value();
+    else if (a == "--tier") c.tier = value();
+    else if (a == "--threads") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || n < 1 || n > 1024)
+        throw InputError("--threads " + v + " is not allowed (an integer from 1 to 1024)");
+      c.threads = static_cast<int>(n);
+    } else if (a == "--quiet" || a == "-q") c.quiet = true;
+    else if (known(value_options, a)) c.values[a] = value();
+    else if (known(flag_options, a)) c.flags.insert(a);
+    else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "' (see slamsph " + command + " --help)");
+    else if (c.dir.empty()) c.dir = a;
+    else throw InputError("unexpected argument '" + a + "'");
+  }
+  if (c.dir.empty()) throw InputError("slamsph " + command + " needs the case folder DIR (see --help)");
+  if (c.tier != "default" && c.tier != "paper") throw InputError("--tier " + c.tier + " is not allowed (default|paper)");
+  return c;
+}
+
+}  // namespace sph::app

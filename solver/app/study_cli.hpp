@@ -1,0 +1,29 @@
+//! \file study_cli.hpp
+//! \brief The command line shared by the validation drivers (validate-case, flat-plate-study,
+//! panel-study): DIR, --tier default|paper, --out OUT, --threads N, --quiet, plus a driver's own
+//! value options and flags; every bad argument is an InputError naming it.
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+
+namespace sph::app {
+
+struct StudyCli {
+  std::string dir, tier = "default", out;
+  int threads = 0;  //!< 0: OpenMP's default
+  bool quiet = false, help = false;
+  std::map<std::string, std::string> values;  //!< the driver's own value options (e.g. --point)
+  std::set<std::string> flags;                //!< the driver's own flags given (e.g. --collect)
+};
+
+//! Parses `args`; `value_options` and `flag_options` are the driver's own (with their dashes).
+//! With --help only `help` is set; otherwise DIR is required and --tier checked.
+StudyCli parse_study_cli(const Args& args, const std::string& command, const std::vector<std::string>& value_options = {},
+                         const std::vector<std::string>& flag_options = {});
+
+}  // namespace sph::app

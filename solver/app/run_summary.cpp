@@ -2,6 +2,7 @@
 //! \brief summary.json of a run (see run_summary.hpp).
 #include "app/run_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,11 +44,12 @@ void write_run_summary(const std::string& out_dir) {
   }
   if (fs::exists(out / "bodies.csv")) {
     const validate::Table t = validate::read_table((out / "bodies.csv").string());
-    const std::size_t c_y = t.col("y_c");
+    const bool three_d = std::any_of(t.names.begin(), t.names.end(), [](const std::string& n) { return n.rfind("z_c", 0) == 0; });
+    const std::size_t c_y = t.col(three_d ? "z_c" : "y_c");  // the vertical: the last axis
     // the first body's rows: bodies.csv interleaves one row per body and sample
-    const auto pts = fs::exists(out / "points.csv") ? validate::read_points((out / "points.csv").string())
+    const auto pts = fs::exists(out / "points.csv") ? validate::read_points((out / "points.csv").string(), three_d)
                                                     : std::map<std::string, std::pair<double, double>>{};
-    const double y_low = pts.count("lowest") ? pts.at("lowest").second : NAN;
+    const double y_low = pts.count("lowest") ? pts.at("lowest").second : NAN;  // (x, vertical)
     const double y_water = pts.count("water_level") ? pts.at("water_level").second : NAN;
     std::vector<std::size_t> first;
     for (std::size_t i = 0; i < t.rows.size(); ++i)
@@ -59,7 +61,9 @@ void write_run_summary(const std::string& out_dir) {
         if (a > 0 && b <= 0) t0 = t.rows[first[j - 1]][0] + (t.rows[first[j]][0] - t.rows[first[j - 1]][0]) * a / (a - b);
       }
     }
-    for (const char* col : {"F_x", "F_y[N/m]", "torque", "F_y_total"}) {
+    const std::vector<const char*> cols = three_d ? std::vector<const char*>{"F_x", "F_y", "F_z", "T_x", "T_y", "T_z"}
+                                                  : std::vector<const char*>{"F_x", "F_y[N/m]", "torque", "F_y_total"};
+    for (const char* col : cols) {
       const std::size_t c = t.col(col);
       Signal s{t.names[c], "", {}};
       for (std::size_t i : first) s.c.x.push_back(t.rows[i][0]), s.c.y.push_back(t.rows[i][c]);

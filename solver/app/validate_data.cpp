@@ -105,7 +105,7 @@ Curve read_probe(const std::string& probes_csv, const std::string& probe) {
   return curve(t, 0, t.col("p_" + probe + "[Pa]"));
 }
 
-std::map<std::string, std::pair<double, double>> read_points(const std::string& path) {
+std::map<std::string, std::pair<double, double>> read_points(const std::string& path, bool vertical_last) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read " + path);
   std::map<std::string, std::pair<double, double>> out;
@@ -119,7 +119,7 @@ std::map<std::string, std::pair<double, double>> read_points(const std::string& 
     }
     const auto f = split(line, ',');
     if (f.size() < 3) throw InputError(path + ": the row '" + line + "' needs a name and two coordinates");
-    out[f[0]] = {std::strtod(f[1].c_str(), nullptr), std::strtod(f[2].c_str(), nullptr)};
+    out[f[0]] = {std::strtod(f[1].c_str(), nullptr), std::strtod((vertical_last ? f.back() : f[2]).c_str(), nullptr)};
   }
   return out;
 }

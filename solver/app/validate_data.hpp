@@ -34,8 +34,8 @@ struct Table {
 };
 Table read_table(const std::string& path);
 //! The builder's named points of a run (OUT/points.csv, written by the runner): name -> (x, y) [m]
-//! (2D; the z column of a 3D file is ignored).
-std::map<std::string, std::pair<double, double>> read_points(const std::string& path);
+//! (2D); with `vertical_last` (3D files): name -> (x, z), the last column as the vertical.
+std::map<std::string, std::pair<double, double>> read_points(const std::string& path, bool vertical_last = false);
 //! Touches DIR/used.stamp: a validation driver used (ran or reused) this run folder now, so that the
 //! report's stale-result list (scripts/validate) ignores folders no current configuration uses.
 void mark_used(const std::string& dir);

@@ -20,6 +20,7 @@ constexpr Entry kBuilders[] = {
     {"dam_break_2d", 2},
     {"flat_plate_2d", 2},
     {"panel_2d", 2},
+    {"flat_plate_3d", 3},
 };
 }  // namespace
 
@@ -40,6 +41,13 @@ int builder_dimension(const std::string& builder, int requested) {
   std::string list;
   for (const auto& e : kBuilders) list += (list.empty() ? "\"" : ", \"") + std::string(e.name) + "\"";
   throw InputError("case.builder = \"" + builder + "\" is not allowed (one of " + list + ")");
+}
+
+void require_two_supports_thick(const run::CaseSpec& spec, Real t, const std::string& key) {
+  const Real two_supports = 6.0 * spec.numerics.h_over_dx * spec.run.dx;
+  if (t < two_supports - 1e-12)
+    throw InputError(key + " = " + std::to_string(t) + " m is thinner than 2 x 3h = " + std::to_string(two_supports) +
+                     " m: the dummy layers of the two faces would see each other's fluid (method.md §5)");
 }
 
 int default_wall_layers(const run::CaseSpec& spec) {
@@ -65,7 +73,7 @@ Scene<2> build_scene<2>(const run::CaseSpec& spec) {
 template <>
 Scene<3> build_scene<3>(const run::CaseSpec& spec) {
   builder_dimension(spec.builder, 3);
-  throw InputError("no 3D builder exists yet (case.builder = \"" + spec.builder + "\")");
+  return build_flat_plate_3d(spec);
 }
 
 }  // namespace sph::cases

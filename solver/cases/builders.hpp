@@ -27,9 +27,14 @@ Scene<2> build_tank_2d(const run::CaseSpec& spec);
 Scene<2> build_dam_break_2d(const run::CaseSpec& spec);
 Scene<2> build_flat_plate_2d(const run::CaseSpec& spec);
 Scene<2> build_panel_2d(const run::CaseSpec& spec);
+Scene<3> build_flat_plate_3d(const run::CaseSpec& spec);
 //! The RigidBody<D> of [[body]] k of the spec (mass, locks, motion, initial velocity), centre at x_c.
 template <int D>
 RigidBody<D> make_body(const run::CaseSpec& spec, int k, const Vec<D>& x_c);
+
+//! InputError naming `key` when a body of thickness t [m] is thinner than 2 x 3h: the dummy layers of its
+//! two faces would then see each other's fluid (method.md §5).
+void require_two_supports_thick(const run::CaseSpec& spec, Real t, const std::string& key);
 
 //! Number of dummy layers that cover the kernel support 3h (at least 4 at h = 1.2 dx, method.md §2).
 int default_wall_layers(const run::CaseSpec& spec);

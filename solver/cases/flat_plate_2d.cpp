@@ -14,27 +14,6 @@
 
 namespace sph::cases {
 
-template <>
-RigidBody<2> make_body<2>(const run::CaseSpec& spec, int k, const Vec<2>& x_c) {
-  const run::BodySpec& bs = spec.bodies.at(static_cast<std::size_t>(k));
-  RigidBody<2> b;
-  b.name = bs.name;
-  b.mass = bs.mass;
-  b.inertia = bs.inertia;
-  b.prescribed = bs.motion == "prescribed";
-  b.v0 = Vec<2>(bs.velocity[0], bs.velocity[1]);
-  b.a0 = Vec<2>(bs.acceleration[0], bs.acceleration[1]);
-  b.u_c = b.v0;
-  b.x_c = x_c;
-  b.lock_rotation = false;
-  for (const auto& l : bs.lock) {
-    if (l == "x") b.lock[0] = true;
-    if (l == "y") b.lock[1] = true;
-    if (l == "rotation") b.lock_rotation = true;
-  }
-  return b;
-}
-
 Scene<2> build_flat_plate_2d(const run::CaseSpec& spec) {
   io::TableReader r(spec.geometry, "geometry");
   const Real dx = spec.run.dx;
@@ -57,10 +36,7 @@ Scene<2> build_flat_plate_2d(const run::CaseSpec& spec) {
   const int k_w = spec.phase_index(water, "geometry.water_phase");
   const int k_a = Ha > 0.0 ? spec.phase_index(air, "geometry.air_phase") : -1;
   if (l > W) throw InputError("geometry.plate_length must not exceed geometry.tank_width");
-  if (t_p < 2.0 * 3.0 * spec.numerics.h_over_dx * dx - 1e-12)
-    throw InputError("geometry.plate_thickness = " + std::to_string(t_p) + " m is thinner than 2 x 3h = " +
-                     std::to_string(6.0 * spec.numerics.h_over_dx * dx) +
-                     " m: the dummy layers of the two faces would see each other's fluid (method.md §5)");
+  require_two_supports_thick(spec, t_p, "geometry.plate_thickness");
   if (Ha > 0.0 && H + gap + t_p > H + Ha - 3.0 * dx)
     throw InputError("geometry: the plate (gap + thickness) does not fit under the lid (air_height too small)");
 

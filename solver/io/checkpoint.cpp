@@ -96,11 +96,7 @@ void write_checkpoint(const std::string& path, const Simulation<D>& sim, const s
   put_i(f, "walls_body", ints(w.body));
   put_i(f, "walls_id", ints(w.id));
   std::vector<double> b;
-  for (const auto& body : sim.bodies()) {
-    for (const Vec<D>* v : {&body.x_c, &body.u_c, &body.a_c, &body.force})
-      for (int d = 0; d < D; ++d) b.push_back((*v)[d]);
-    for (Real s : {body.theta, body.omega, body.alpha, body.torque}) b.push_back(s);
-  }
+  for (const auto& body : sim.bodies()) body.write_state(b);
   put_d(f, "bodies", b);
   if (H5Fclose(f) < 0) throw RunError("cannot write checkpoint " + tmp);
   std::filesystem::rename(tmp, path);
@@ -152,14 +148,8 @@ void read_checkpoint(const std::string& path, Simulation<D>& sim, const std::str
     w.c_k.clear();
     const auto b = get_d(f, "bodies", path);
     std::size_t k = 0;
-    for (auto& body : bodies) {
-      for (Vec<D>* v : {&body.x_c, &body.u_c, &body.a_c, &body.force})
-        for (int d = 0; d < D; ++d) (*v)[d] = b.at(k++);
-      body.theta = b.at(k++);
-      body.omega = b.at(k++);
-      body.alpha = b.at(k++);
-      body.torque = b.at(k++);
-    }
+    for (auto& body : bodies) body.read_state(b, k);
+    if (k != b.size()) throw InputError("--restart " + path + ": the body state does not match the case's bodies");
     if (fl.x.size() != fl.rho.size() || fl.id.size() != fl.x.size() || w.id.size() != w.x0.size())
       throw InputError("--restart " + path + ": inconsistent array sizes");
   } catch (...) {

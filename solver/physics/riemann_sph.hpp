@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "bodies/rigid_body.hpp"
 #include "eos/tait.hpp"
 #include "kernels/gaussian.hpp"
 #include "neighbors/cell_list.hpp"
@@ -28,7 +29,7 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
                        const CellList<D>& wall_cells, const std::vector<eos::Tait>& eos,
                        const kernels::Gaussian<D>& W, const Solver& solver, const WallSolver& wall_solver, const Vec<D>& g,
                        std::vector<Real>& drho, std::vector<Vec<D>>& du, const std::vector<Vec<D>>& body_centres,
-                       std::vector<Vec<D>>& body_force, std::vector<Real>& body_torque, bool well_balanced) {
+                       std::vector<Vec<D>>& body_force, std::vector<Angular<D>>& body_torque, bool well_balanced) {
   const std::size_t n_bodies = body_centres.size();
   const Real h = W.h();
   const Real r2_max = W.support_radius2();
@@ -86,7 +87,7 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
       }
       for (std::size_t j = static_cast<std::size_t>(a) * n_bodies, e = j + n_bodies; j < e; ++j) {
         body_force[j].setZero();
-        body_torque[j] = 0.0;
+        body_torque[j] = angular_zero<D>();
       }
       if (w.size() > 0) {
         const std::size_t k_a = static_cast<std::size_t>(f.phase[a]);
@@ -111,9 +112,9 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
             const Vec<D> F_ab = (2.0 * pF_w[k] * V_a * V_w) * nb.rvec(k);
             const std::size_t j = static_cast<std::size_t>(a) * n_bodies + static_cast<std::size_t>(kb);
             body_force[j] += F_ab;
-            if constexpr (D == 2) {
+            if constexpr (D >= 2) {
               const Vec<D> lever = 0.5 * (x_a + w.x[b]) - body_centres[static_cast<std::size_t>(kb)];
-              body_torque[j] += lever[0] * F_ab[1] - lever[1] * F_ab[0];
+              body_torque[j] += moment<D>(lever, F_ab);
             }
           }
         }

@@ -171,13 +171,19 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
     bs.name = r.string("name", std::nullopt);
     bs.motion = r.choice("motion", bs.motion, {"free", "prescribed"});
     bs.mass = r.real("mass", bs.motion == "free" ? std::nullopt : std::optional<Real>(1.0), 0.0, 1e12, true);
-    bs.inertia = r.real("inertia", 0.0, 0.0, 1e12);
+    if (D == 3) {
+      bs.inertia_3d = r.reals("inertia", std::vector<Real>(3, 0.0), 3, 0.0, 1e12);
+      bs.inertia_products = r.reals("inertia_products", std::vector<Real>(3, 0.0), 3, -1e12, 1e12);
+      bs.angular_velocity = r.reals("angular_velocity", std::vector<Real>(3, 0.0), 3, -1e5, 1e5);
+    } else {
+      bs.inertia = r.real("inertia", 0.0, 0.0, 1e12);
+    }
     bs.velocity = r.reals("velocity", std::vector<Real>(D, 0.0), D, -1e4, 1e4);
     bs.acceleration = r.reals("acceleration", std::vector<Real>(D, 0.0), D, -1e6, 1e6);
     bs.span = r.real("span", 1.0, 0.0, 1e4, true);
     const std::vector<std::string> dofs = D == 1 ? std::vector<std::string>{"x"}
                                           : D == 2 ? std::vector<std::string>{"x", "y", "rotation"}
-                                                   : std::vector<std::string>{"x", "y", "z"};
+                                                   : std::vector<std::string>{"x", "y", "z", "rx", "ry", "rz", "rotation"};
     bs.lock = r.strings("lock", {}, dofs);
     r.finish();
     for (const auto& q : s.bodies)
@@ -276,9 +282,16 @@ toml::table to_toml(const CaseSpec& s) {
   for (const auto& b : s.bodies) {
     toml::array lock;
     for (const auto& l : b.lock) lock.push_back(l);
-    bodies.push_back(toml::table{{"name", b.name}, {"motion", b.motion}, {"mass", b.mass}, {"inertia", b.inertia},
-                                 {"velocity", arr(b.velocity)}, {"acceleration", arr(b.acceleration)}, {"lock", lock},
-                                 {"span", b.span}});
+    toml::table bt{{"name", b.name}, {"motion", b.motion}, {"mass", b.mass}, {"velocity", arr(b.velocity)},
+                   {"acceleration", arr(b.acceleration)}, {"lock", lock}, {"span", b.span}};
+    if (s.dim == 3) {
+      bt.insert("inertia", arr(b.inertia_3d));
+      bt.insert("inertia_products", arr(b.inertia_products));
+      bt.insert("angular_velocity", arr(b.angular_velocity));
+    } else {
+      bt.insert("inertia", b.inertia);
+    }
+    bodies.push_back(bt);
   }
   if (!bodies.empty()) t.insert("body", bodies);
   t.insert("geometry", s.geometry);

@@ -94,10 +94,13 @@ struct BodySpec {
   std::string name;
   std::string motion = "free";   //!< "free" (Eq. 12) or "prescribed" (U0 = velocity + acceleration t)
   Real mass = 0;                 //!< [kg] (2D: per metre of depth, kg/m)
-  Real inertia = 0;              //!< [kg m] about the centre (2D); 0: from the dummy particles, uniform density
+  Real inertia = 0;              //!< 2D: I_zz [kg m] about the centre; 0: the builder's uniform body
+  std::vector<Real> inertia_3d;  //!< 3D: principal moments [Ixx, Iyy, Izz] [kg m^2] in the body axes (the world axes at t = 0); zeros: the builder's
+  std::vector<Real> inertia_products;  //!< 3D: [Ixy, Ixz, Iyz] [kg m^2] (tensor entries, not negated)
+  std::vector<Real> angular_velocity;  //!< 3D: initial omega [1/s], world frame
   std::vector<Real> velocity;    //!< initial (or prescribed) centre velocity [m/s]
   std::vector<Real> acceleration;//!< prescribed acceleration [m/s^2]
-  std::vector<std::string> lock; //!< locked degrees of freedom: "x", "y", "z", "rotation"
+  std::vector<std::string> lock; //!< locked degrees of freedom: "x", "y", "z", "rotation" (all), 3D also "rx", "ry", "rz"
   Real span = 1.0;               //!< spanwise width [m] that turns 2D loads per metre into totals
 };
 

@@ -171,9 +171,16 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
   }
   if (!sim.bodies().empty()) {
     bodies_csv.open((out / "bodies.csv").string(), std::ios::out | mode);
-    if (!restarting) bodies_csv << "# slamsph rigid bodies, case " << spec.id << ", git " << kGitSha << ", dx = " << spec.run.dx << " m\n"
-               << "# 2D: force per metre of depth [N/m], torque [N]; F_total = F * span [N] (span from [[body]])\n"
-               << "t[s],body,x_c[m],y_c[m],u_c[m/s],v_c[m/s],theta[rad],omega[1/s],F_x[N/m],F_y[N/m],torque[N],F_y_total[N]\n";
+    if (!restarting) {
+      bodies_csv << "# slamsph rigid bodies, case " << spec.id << ", git " << kGitSha << ", dx = " << spec.run.dx << " m\n";
+      if constexpr (D == 3)
+        bodies_csv << "# 3D: centre, velocity, orientation quaternion (body -> world), angular velocity (world frame), fluid force [N] and torque about the centre [N m]\n"
+                   << "t[s],body,x_c[m],y_c[m],z_c[m],u_c[m/s],v_c[m/s],w_c[m/s],q_w,q_x,q_y,q_z,omega_x[1/s],omega_y[1/s],omega_z[1/s],"
+                      "F_x[N],F_y[N],F_z[N],T_x[N m],T_y[N m],T_z[N m]\n";
+      else
+        bodies_csv << "# 2D: force per metre of depth [N/m], torque [N]; F_total = F * span [N] (span from [[body]])\n"
+                   << "t[s],body,x_c[m],y_c[m],u_c[m/s],v_c[m/s],theta[rad],omega[1/s],F_x[N/m],F_y[N/m],torque[N],F_y_total[N]\n";
+    }
     bodies_csv.precision(10);
   }
   diagnostics.open((out / "diagnostics.csv").string(), std::ios::out | mode);
@@ -213,11 +220,18 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
       const auto& b = sim.bodies()[k];
       const Vec<D> F = b.force;
       bodies_csv << sim.time() << "," << b.name;
-      for (int d = 0; d < 2; ++d) bodies_csv << "," << (d < D ? b.x_c[d] : 0.0);
-      for (int d = 0; d < 2; ++d) bodies_csv << "," << (d < D ? b.u_c[d] : 0.0);
-      bodies_csv << "," << b.theta << "," << b.omega;
-      for (int d = 0; d < 2; ++d) bodies_csv << "," << (d < D ? F[d] : 0.0);
-      bodies_csv << "," << b.torque << "," << F[D - 1] * spec.bodies[k].span << "\n";
+      if constexpr (D == 3) {
+        for (const Vec<3>* v : {&b.x_c, &b.u_c}) bodies_csv << "," << (*v)[0] << "," << (*v)[1] << "," << (*v)[2];
+        bodies_csv << "," << b.q.w() << "," << b.q.x() << "," << b.q.y() << "," << b.q.z();
+        for (const Vec<3>* v : {&b.omega, &F, &b.torque}) bodies_csv << "," << (*v)[0] << "," << (*v)[1] << "," << (*v)[2];
+        bodies_csv << "\n";
+      } else {
+        for (int d = 0; d < 2; ++d) bodies_csv << "," << (d < D ? b.x_c[d] : 0.0);
+        for (int d = 0; d < 2; ++d) bodies_csv << "," << (d < D ? b.u_c[d] : 0.0);
+        bodies_csv << "," << b.q << "," << b.omega;
+        for (int d = 0; d < 2; ++d) bodies_csv << "," << (d < D ? F[d] : 0.0);
+        bodies_csv << "," << b.torque << "," << F[D - 1] * spec.bodies[k].span << "\n";
+      }
     }
   };
 

@@ -197,7 +197,7 @@ void Simulation<D>::reduce_body_loads(Real t) {
   const std::size_t nb = bodies_.size();
   for (std::size_t k = 0; k < nb; ++k) {
     Vec<D> F = Vec<D>::Zero();
-    Real T = 0.0;
+    Angular<D> T = angular_zero<D>();
     for (Index a = 0; a < fluid_.n_local; ++a) {  // fixed order: deterministic for any thread count
       F += body_force_[static_cast<std::size_t>(a) * nb + k];
       T += body_torque_[static_cast<std::size_t>(a) * nb + k];
@@ -280,12 +280,8 @@ void Simulation<D>::step() {
   rho0_ = fluid_.rho;
   const Real half = 0.5 * dt_;
   bodies0_ = bodies_;
-  for (auto& b : bodies_) {  // predictor for the bodies (same stages as the fluid)
-    b.x_c += half * b.u_c;
-    b.theta += half * b.omega;
-    b.u_c += half * b.a_c;
-    b.omega += half * b.alpha;
-  }
+  for (std::size_t k = 0; k < bodies_.size(); ++k)  // predictor for the bodies (same stages as the fluid)
+    bodies_[k].advance(bodies0_[k], bodies0_[k], half);
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {  // predictor: phi^{n+1/2} = phi^n + dt/2 F^n
     fluid_.x[a] = x0_[a] + half * u0_[a];
@@ -303,13 +299,9 @@ void Simulation<D>::step() {
     fluid_.u[a] = u0_[a] + dt_ * du2_[a];
     fluid_.rho[a] = rho0_[a] + dt_ * drho2_[a];
   }
-  for (std::size_t k = 0; k < bodies_.size(); ++k) {  // corrector for the bodies
-    RigidBody<D>& b = bodies_[k];
-    const RigidBody<D>& b0 = bodies0_[k];
-    b.x_c = b0.x_c + dt_ * b.u_c;
-    b.theta = b0.theta + dt_ * b.omega;
-    b.u_c = b0.u_c + dt_ * b.a_c;
-    b.omega = b0.omega + dt_ * b.alpha;
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {  // corrector for the bodies: from phi^n with the rates at n + 1/2
+    const RigidBody<D> rate = bodies_[k];
+    bodies_[k].advance(bodies0_[k], rate, dt_);
   }
   update_eos();
   t_ += dt_;

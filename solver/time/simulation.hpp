@@ -92,7 +92,7 @@ class Simulation {
   Walls<D> walls_;
   std::vector<RigidBody<D>> bodies_, bodies0_;
   std::vector<Vec<D>> body_force_, body_centres_;
-  std::vector<Real> body_torque_;
+  std::vector<Angular<D>> body_torque_;
   std::vector<eos::Tait> eos_;
   Real h_;
   kernels::Gaussian<D> W_;

@@ -1,13 +1,14 @@
 //! \file invariances.cpp
 //! \brief Verification study invariances: symmetries and conservation of the Riemann-SPH engine.
 //! (1) mirror: a 1D problem and its mirror image (x -> -x, L <-> R, u -> -u) agree particle by particle;
-//! (2) the same 2D run with 1, 2, 3 OpenMP threads is identical bit for bit (gather sums in fixed order);
+//! (2) the same 2D (and 3D, with a 6-DOF body) run with 1, 2, 3 OpenMP threads is identical bit for bit (gather sums in fixed order);
 //! (3) particle count, ids and masses are unchanged; (4) without walls and gravity the linear momentum
 //! P = sum m u is conserved to round-off (antisymmetric pair force, p*_ab = p*_ba, method.md §1.1).
 #include <omp.h>
 
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -256,24 +257,26 @@ int main(int argc, char** argv) {
 
     // (2) thread-count independence, bit for bit
     const int threads_before = omp_get_max_threads();
-    for (const auto& C : thread_cases) {
-      const auto spec = sph::run::load_case(path(C), {});
-      ById<2> ref;
+    // a case's dimension comes from its file (2D tanks, the 3D plate with a 6-DOF body)
+    auto thread_run = [&](auto dim, const std::string& file, const sph::run::CaseSpec& spec) {
+      constexpr int D = decltype(dim)::value;
+      const std::string C = fs::path(file).filename().string();  // "../restart/plate_3d" -> "plate_3d"
+      ById<D> ref;
       Real t_ref = 0;
-      long mismatched = 0;
+      long mismatched = 0, steps_done = 0;
       for (std::size_t k = 0; k < threads.size(); ++k) {
         omp_set_num_threads(threads[k]);
         const auto t0 = std::chrono::steady_clock::now();
-        sph::Simulation<2> sim(spec, sph::cases::build_scene<2>(spec));
-        Conservation<2> cons(sim);
-        while (sim.step_count() < thread_steps) {
+        sph::Simulation<D> sim(spec, sph::cases::build_scene<D>(spec));
+        Conservation<D> cons(sim);
+        while (sim.step_count() < thread_steps && sim.time() < spec.run.t_end) {  // thread_steps, or the case's t_end first
           sim.step();
           if (sim.step_count() % every == 0) cons.sample(sim);
         }
         cons.finish(sim);
         account(cons);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const ById<2> now = by_id(sim.fluid());
+        const ById<D> now = by_id(sim.fluid());
         long differ = 0;
         if (k == 0) {
           ref = now;
@@ -284,13 +287,19 @@ int main(int argc, char** argv) {
                    !same_bits(now.phase, ref.phase) + (sim.time() != t_ref);
         }
         mismatched += differ;
+        steps_done = sim.step_count();
         summary << C << "_threads" << threads[k] << " " << sim.step_count() << " " << wall << " " << sim.fluid().n_local
                 << " - - " << differ << "\n";
       }
       log.at_most(C + ": fields differing from the 1-thread run (" + std::to_string(threads.size() - 1) + " runs)",
                   static_cast<double>(mismatched), 0.0,
-                  "x, u, rho, p, c, m, phase (sorted by id, memcmp) and t after " + std::to_string(thread_steps) +
+                  "x, u, rho, p, c, m, phase (sorted by id, memcmp) and t after " + std::to_string(steps_done) +
                       " steps: every sweep is a gather over a fixed neighbour order (cell_list.hpp), no reduction depends on the thread count");
+    };
+    for (const auto& C : thread_cases) {
+      const auto spec = sph::run::load_case(path(C), {});
+      if (spec.dim == 3) thread_run(std::integral_constant<int, 3>{}, C, spec);
+      else thread_run(std::integral_constant<int, 2>{}, C, spec);
     }
     omp_set_num_threads(threads_before);
 

@@ -2,10 +2,19 @@
 //! \brief Point pressure probes: Shepard interpolation over fluid particles (both phases),
 //! p(x) = sum_f p_f W V_f / sum_f W V_f (method.md §10.6); "no data" (NaN, written as nan) when
 //! sum_f W V_f < numerics.probe_min_kernel_sum, i.e. when no fluid is within reach: never a zero.
+//! Sensors ([[probe]] diameter > 0): the mean pressure over the sensor face, a segment (2D) or a disc (3D)
+//! of that diameter normal to [[probe]] normal, by Gauss-Legendre quadrature (GSL): 2D 8 points along the
+//! segment; 3D 4 radial points (weight r) x 12 angles (exact in angle for trigonometric polynomials of
+//! degree < 12). A point without data counts as ambient (0 gauge) while another point of the face has
+//! data; with no data on the whole face the sensor reads nan.
 #pragma once
+
+#include <gsl/gsl_integration.h>
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "time/simulation.hpp"
 
@@ -25,6 +34,64 @@ Real probe_pressure(const Simulation<D>& sim, const Vec<D>& x, Real min_kernel_s
     sum_pWV += f.p[b] * WV;
   });
   return sum_WV >= min_kernel_sum && sum_WV > 0.0 ? sum_pWV / sum_WV : std::numeric_limits<Real>::quiet_NaN();
+}
+
+//! The quadrature points of a sensor face: offsets from its centre [m] and weights (summing to 1);
+//! diameter 0: the single point {0, 1}.
+template <int D>
+std::vector<std::pair<Vec<D>, Real>> sensor_stencil(const Vec<D>& normal, Real diameter) {
+  std::vector<std::pair<Vec<D>, Real>> out;
+  if (!(diameter > 0.0) || D == 1) {
+    out.emplace_back(Vec<D>::Zero(), 1.0);
+    return out;
+  }
+  const Vec<D> n = normal.normalized();
+  const Real R = 0.5 * diameter;
+  if constexpr (D == 2) {
+    const Vec<2> t(-n[1], n[0]);
+    const std::size_t m = 8;
+    gsl_integration_glfixed_table* gl = gsl_integration_glfixed_table_alloc(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      double s = 0, w = 0;
+      gsl_integration_glfixed_point(-R, R, i, &s, &w, gl);
+      out.emplace_back(s * t, w / diameter);  // mean over the segment: (1/d) int p ds
+    }
+    gsl_integration_glfixed_table_free(gl);
+  } else if constexpr (D == 3) {
+    // two unit vectors spanning the face
+    const Vec<3> a = std::fabs(n[0]) < 0.9 ? Vec<3>::UnitX() : Vec<3>::UnitY();
+    const Vec<3> e1 = (a - a.dot(n) * n).normalized(), e2 = n.cross(e1);
+    const std::size_t m_r = 4, m_t = 12;
+    gsl_integration_glfixed_table* gl = gsl_integration_glfixed_table_alloc(m_r);
+    const Real pi = std::acos(-1.0);
+    for (std::size_t i = 0; i < m_r; ++i) {
+      double r = 0, w = 0;
+      gsl_integration_glfixed_point(0.0, R, i, &r, &w, gl);
+      for (std::size_t j = 0; j < m_t; ++j) {
+        const Real th = 2.0 * pi * (static_cast<Real>(j) + 0.5) / static_cast<Real>(m_t);
+        // mean over the disc: (1/(pi R^2)) int int p r dr dtheta
+        out.emplace_back(r * (std::cos(th) * e1 + std::sin(th) * e2), w * r * (2.0 * pi / static_cast<Real>(m_t)) / (pi * R * R));
+      }
+    }
+    gsl_integration_glfixed_table_free(gl);
+  }
+  return out;
+}
+
+//! The sensor reading: the weighted mean of probe_pressure at x(offset) for the stencil's points, where
+//! `at(offset)` places a point (fixed, or moving with a body); see the file comment for points without data.
+template <int D, class At>
+Real sensor_pressure(const Simulation<D>& sim, const std::vector<std::pair<Vec<D>, Real>>& stencil, const At& at, Real min_kernel_sum) {
+  if (stencil.size() == 1) return probe_pressure(sim, at(stencil[0].first), min_kernel_sum);
+  Real sum = 0.0;
+  bool any = false;
+  for (const auto& [off, w] : stencil) {
+    const Real p = probe_pressure(sim, at(off), min_kernel_sum);
+    if (std::isnan(p)) continue;
+    any = true;
+    sum += w * p;
+  }
+  return any ? sum : std::numeric_limits<Real>::quiet_NaN();
 }
 
 }  // namespace sph::io

@@ -200,6 +200,16 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
       throw InputError(r.path("at") + " = \"" + ps.at + "\" and " + r.path("position") +
                        " are both given: a probe is placed either at a builder's named point or at a position");
     ps.body = r.string("body", std::string());
+    ps.diameter = r.real("diameter", 0.0, 0.0, 1e3);
+    if (ps.diameter > 0.0) {
+      if (D == 1) throw InputError(r.path("diameter") + " = " + std::to_string(ps.diameter) + ": a sensor face needs 2D or 3D (allowed in 1D: 0)");
+      ps.normal = r.reals("normal", std::nullopt, D, -1e6, 1e6);
+      Real n2 = 0;
+      for (Real c : ps.normal) n2 += c * c;
+      if (!(n2 > 0.0)) throw InputError(r.path("normal") + " must be a nonzero vector (the sensor face's normal)");
+    } else if (p->contains("normal")) {
+      throw InputError(r.path("normal") + " is given without " + r.path("diameter") + " > 0 (a point probe has no face)");
+    }
     r.finish();
     if (!ps.body.empty()) s.body_index(ps.body, r.path("body"));
     for (std::size_t i = 0; i < ps.position.size(); ++i)
@@ -275,6 +285,10 @@ toml::table to_toml(const CaseSpec& s) {
     if (p.at.empty()) pt.insert("position", arr(p.position));
     else pt.insert("at", p.at);
     if (!p.body.empty()) pt.insert("body", p.body);
+    if (p.diameter > 0.0) {
+      pt.insert("diameter", p.diameter);
+      pt.insert("normal", arr(p.normal));
+    }
     probes.push_back(pt);
   }
   if (!probes.empty()) t.insert("probe", probes);

@@ -87,6 +87,8 @@ struct ProbeSpec {
   std::vector<Real> position;  //!< D coordinates at t = 0 [m] (empty when `at` is set)
   std::string at;              //!< or: a named point of the builder (Scene::points), e.g. a panel's "P1"
   std::string body;            //!< when set, the probe moves rigidly with this body
+  Real diameter = 0;           //!< > 0: the pressure averaged over a sensor face of this diameter [m] (2D: a segment)
+  std::vector<Real> normal;    //!< the sensor face's normal at t = 0 (D components; needed when diameter > 0)
 };
 
 //! A rigid body ([[body]]): its dummy particles are made by the builder (method.md §5).

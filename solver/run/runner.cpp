@@ -145,6 +145,7 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
   std::ofstream probes, bodies_csv, diagnostics;
   std::vector<int> probe_body;     // body the probe moves with, -1: fixed
   std::vector<Vec<D>> probe_r0;    // offset from the body centre at t = 0
+  std::vector<std::vector<std::pair<Vec<D>, Real>>> probe_stencil;  // sensor-face points (one point: a point probe)
   const std::string probe_tmp = (out / "probes.csv").string();
   const auto mode = restarting ? std::ios::app : std::ios::trunc;
   if (!spec.probes.empty()) {
@@ -159,9 +160,18 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
       const int kb = p.body.empty() ? -1 : spec.body_index(p.body, "probe.body");
       probe_body.push_back(kb);
       probe_r0.push_back(kb >= 0 ? Vec<D>(x - centres0[static_cast<std::size_t>(kb)]) : Vec<D>::Zero());
+      Vec<D> normal = Vec<D>::Zero();
+      for (std::size_t d = 0; d < p.normal.size(); ++d) normal[static_cast<int>(d)] = p.normal[d];
+      probe_stencil.push_back(io::sensor_stencil<D>(normal, p.diameter));
       head << "# probe " << p.name << " at";
       for (int d = 0; d < D; ++d) head << " " << x[d];
-      head << " m" << (kb >= 0 ? " (at t = 0; moves with body " + p.body + ")" : std::string()) << "\n";
+      head << " m" << (kb >= 0 ? " (at t = 0; moves with body " + p.body + ")" : std::string());
+      if (p.diameter > 0.0) {
+        head << ", mean over a sensor face of diameter " << p.diameter << " m, normal";
+        for (int d = 0; d < D; ++d) head << " " << normal[d];
+        head << " at t = 0 (" << probe_stencil.back().size() << " Gauss-Legendre points; a point without data counts as 0 gauge)";
+      }
+      head << "\n";
     }
     head << "t[s]";
     for (const auto& p : spec.probes) head << ",p_" << p.name << "[Pa]";
@@ -211,8 +221,10 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
       probes << sim.time();
       for (std::size_t i = 0; i < probe_x.size(); ++i) {
         const int kb = probe_body[i];
-        const Vec<D> x = kb >= 0 ? sim.bodies()[static_cast<std::size_t>(kb)].position(probe_r0[i]) : probe_x[i];
-        probes << "," << io::probe_pressure(sim, x, spec.numerics.probe_min_kernel_sum);
+        auto at = [&](const Vec<D>& off) {  // a body-attached sensor turns with its body
+          return kb >= 0 ? sim.bodies()[static_cast<std::size_t>(kb)].position(Vec<D>(probe_r0[i] + off)) : Vec<D>(probe_x[i] + off);
+        };
+        probes << "," << io::sensor_pressure(sim, probe_stencil[i], at, spec.numerics.probe_min_kernel_sum);
       }
       probes << "\n";
     }

@@ -90,6 +90,9 @@ BOOST_AUTO_TEST_CASE(one_rule_each) {
       {"unknown dummy-pressure rule", "numerics.dummy_pressure=\"mixed\"", "numerics.dummy_pressure"},
       {"well_balanced not a boolean", "numerics.well_balanced=1", "numerics.well_balanced"},
       {"probe with both at and position", "probe.p.at=\"P1\"", "probe[0].at"},
+      {"negative sensor diameter", "probe.p.diameter=-0.01", "probe[0].diameter"},
+      {"sensor diameter without a normal", "probe.p.diameter=0.01", "probe[0].normal"},
+      {"sensor normal without a diameter", "probe.p.normal=[0.0, 1.0]", "probe[0].normal"},
   };
   for (const auto& r : rules) {
     const std::string msg = rejection(kValid, {r.set});

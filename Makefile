@@ -23,9 +23,9 @@ verify: build
 verify-full: build
 	@BUILD=$(BUILD) JOBS=$(JOBS) SLAMSPH_TIER=full scripts/verify
 
-# validation cases at TIER (default|paper), build/reports/validation.pdf
+# validation cases at TIER (default|paper), build/reports/validation.pdf; CASES="id ..." for a subset
 validate: build
-	@BUILD=$(BUILD) TIER=$(TIER) scripts/validate
+	@BUILD=$(BUILD) TIER=$(TIER) JOBS=$(JOBS) CASES="$(CASES)" scripts/validate
 
 # rebuild the PDFs from existing data only
 reports: build

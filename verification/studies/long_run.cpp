@@ -6,7 +6,9 @@
 //! energy change and growth between t_ref and t_end, the drift of the bottom pressure, the final profile.
 //! Each checks.toml [[run]] (overrides on top of [study] set) is run and checked; a run that fails records
 //! the failure (and the checks at the state it reached). Writes history_<run>.dat.
+#include <array>
 #include <cmath>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -66,12 +68,19 @@ int main(int argc, char** argv) {
     const sph::eos::Tait eos = spec.eos(0);
     sph::Simulation<2> sim(spec, sph::cases::build_scene<2>(spec));
     const auto& ph = spec.phases[0];
-    auto energy = [&] {
+    auto parts = [&] {  // kinetic, potential, internal
       const auto& f = sim.fluid();
-      Real E = 0;
-      for (sph::Index a = 0; a < f.n_local; ++a)
-        E += f.m[a] * (0.5 * f.u[a].squaredNorm() + g * f.x[a][1] + tait_internal_energy(ph, f.rho[a]));
+      std::array<Real, 3> E{0, 0, 0};
+      for (sph::Index a = 0; a < f.n_local; ++a) {
+        E[0] += f.m[a] * 0.5 * f.u[a].squaredNorm();
+        E[1] += f.m[a] * g * f.x[a][1];
+        E[2] += f.m[a] * tait_internal_energy(ph, f.rho[a]);
+      }
       return E;
+    };
+    auto energy = [&] {
+      const auto E = parts();
+      return E[0] + E[1] + E[2];
     };
     auto bottom = [&] {
       const auto& f = sim.fluid();
@@ -83,8 +92,12 @@ int main(int argc, char** argv) {
     const Real M = sim.total_mass(), E_scale = 0.5 * M * g * H;
     std::ofstream hist(fs::path(args.out) / ("history_" + run.name + ".dat"));
     hist << "# slamsph long_run: " << case_file << " dx = " << spec.run.dx << " m, git " << sph::kGitSha
-         << "\n# step t[s] (E-E0)/(M g H/2)[-] p_bottom/p_bottom(t_ref)[-] max|u|/sqrt(gH)[-]\n";
+         << "\n# step t[s] (E-E0)/(M g H/2)[-] p_bottom/p_bottom(t_ref)[-] max|u|/sqrt(gH)[-] and the change of E's parts /(M g H/2):"
+            " kinetic[-] potential[-] internal[-]\n";
     const Real E0 = energy();
+    const auto P0 = parts();
+    std::map<sph::Index, Real> y0;  // initial height by particle id: where the potential energy goes (rows.dat)
+    for (sph::Index a = 0; a < sim.fluid().n_local; ++a) y0[sim.fluid().id[a]] = sim.fluid().x[a][1];
     Real E_ref = NAN, p_ref = NAN;
     auto umax = [&] {
       double u = 0;
@@ -105,9 +118,24 @@ int main(int argc, char** argv) {
       }
       if (sim.step_count() % 500 == 0)
         hist << sim.step_count() << " " << sim.time() << " " << (energy() - E0) / E_scale << " " << (std::isnan(p_ref) ? NAN : bottom() / p_ref)
-             << " " << umax() << "\n";
+             << " " << umax() << " " << (parts()[0] - P0[0]) / E_scale << " " << (parts()[1] - P0[1]) / E_scale << " "
+             << (parts()[2] - P0[2]) / E_scale << "\n";
     }
     const Real E1 = energy(), p1 = bottom();
+    {  // mean rise of each initial row over the run, and its mean density change
+      std::map<long, std::array<Real, 3>> rows;  // row -> (sum dy, sum drho/rho0, n)
+      for (sph::Index a = 0; a < sim.fluid().n_local; ++a) {
+        const Real yi = y0.at(sim.fluid().id[a]);
+        auto& r = rows[static_cast<long>(std::floor(yi / spec.run.dx))];
+        r[0] += sim.fluid().x[a][1] - yi;
+        r[1] += sim.fluid().rho[a] / ph.rho0 - 1.0;
+        r[2] += 1.0;
+      }
+      std::ofstream ro(fs::path(args.out) / ("rows_" + run.name + ".dat"));
+      ro << "# slamsph long_run: per initial row, the mean rise over the run and the mean density at t_end, t_end = " << sim.time()
+         << " s, git " << sph::kGitSha << "\n# y0[m] mean_dy/dx[-] mean(rho/rho0 - 1)[-] particles\n";
+      for (const auto& [j, r] : rows) ro << (j + 0.5) * spec.run.dx << " " << r[0] / r[2] / spec.run.dx << " " << r[1] / r[2] << " " << r[2] << "\n";
+    }
     // final profile against the exact compressible hydrostatic profile
     double num = 0, den = 0;
     const Real p_scale = eos.hydrostatic_pressure(0.0, H, g);

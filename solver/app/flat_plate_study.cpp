@@ -46,7 +46,7 @@ using validate::noise_rms;
 
 //! Runs (or reuses) one configuration and measures it.
 Metrics run_and_measure(const std::string& case_file, const std::vector<std::string>& overrides, const fs::path& out,
-                        int threads, double noise_width) {
+                        const StudyCli& cli, double noise_width) {
   run::CaseSpec spec = run::load_case(case_file, overrides);
   // the builder places water and plate on the particle lattice: water surface and plate bottom at
   const Real dx = spec.run.dx;
@@ -64,12 +64,9 @@ Metrics run_and_measure(const std::string& case_file, const std::vector<std::str
   const bool cached = run::cached_run_status(out.string(), hash) == "completed";
   validate::mark_used(out.string());
   if (!cached) {
-    run::RunOptions opt;
-    opt.out_dir = out.string();
-    opt.threads = threads;
-    opt.quiet = true;
+    const run::RunOptions opt = cli.run_options(out.string());
     std::cout << "flat-plate-study: running " << out.filename().string() << " (dx = " << dx << " m)" << std::endl;
-    run::run_case(spec, opt);
+    run::run_resumable(spec, opt, "flat-plate-study");
     write_run_summary(opt.out_dir);
   }
   Metrics m;
@@ -201,12 +198,12 @@ void gci(const std::vector<double>& h, const std::vector<double>& f, double& p, 
 int run_flat_plate_study(const Args& args) {
   const StudyCli cli = parse_study_cli(args, "flat-plate-study");
   if (cli.help) {
-    std::cout << "usage: slamsph flat-plate-study DIR --tier default|paper --out OUT [--threads N]\n";
+    std::cout << "usage: slamsph flat-plate-study DIR --tier default|paper --out OUT [--threads N] [--wall-time S]\n"
+                 "  --wall-time S: the runs stop with a checkpoint S seconds after the start (exit 5); the same command continues them\n";
     return 0;
   }
   if (cli.out.empty()) throw InputError("usage: slamsph flat-plate-study DIR --tier default|paper --out OUT");
   const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
-  const int threads = cli.threads;
   const toml::table study = toml::parse_file((fs::path(dir) / "study.toml").string());
   io::TableReader top(study, "");
   const std::string case_file = (fs::path(dir) / io::TableReader(*top.table("study", true), "study").string("case", std::nullopt)).string();
@@ -274,8 +271,8 @@ int run_flat_plate_study(const Args& args) {
   auto run_dir = [&](bool with_air, double l, double h) {
     return fs::path(out) / ((with_air ? "air" : "noair") + std::string("_l") + harness::fmt(l, 4) + "_dx" + harness::fmt(h, 4));
   };
-  const Metrics air = run_and_measure(case_file, with({set_dx(dx)}, snaps(l0, dx)), run_dir(true, l0, dx), threads, noise_width);
-  const Metrics dry = run_and_measure(case_file, with(with({set_dx(dx)}, noair), snaps(l0, dx)), run_dir(false, l0, dx), threads, noise_width);
+  const Metrics air = run_and_measure(case_file, with({set_dx(dx)}, snaps(l0, dx)), run_dir(true, l0, dx), cli, noise_width);
+  const Metrics dry = run_and_measure(case_file, with(with({set_dx(dx)}, noair), snaps(l0, dx)), run_dir(false, l0, dx), cli, noise_width);
   write_fields(run_dir(true, l0, dx), air.t0, field_times, base, fs::path(out) / "field_air_");
   write_fields(run_dir(false, l0, dx), dry.t0, field_times, base, fs::path(out) / "field_noair_");
   write_metrics(mt, "air", l0, dx, air);
@@ -291,9 +288,9 @@ int run_flat_plate_study(const Args& args) {
   std::vector<double> F_air, F_dry, reduction;
   for (double l : lengths) {
     const Metrics a = run_and_measure(case_file, with({set_dx(length_dx), set_l(l)}, snaps(l, length_dx)), run_dir(true, l, length_dx),
-                                      threads, noise_width);
+                                      cli, noise_width);
     const Metrics d = run_and_measure(case_file, with(with({set_dx(length_dx), set_l(l)}, noair), snaps(l, length_dx)),
-                                      run_dir(false, l, length_dx), threads, noise_width);
+                                      run_dir(false, l, length_dx), cli, noise_width);
     write_metrics(lt, "air", l, length_dx, a);
     write_metrics(lt, "noair", l, length_dx, d);
     F_air.push_back(a.F_peak);
@@ -316,7 +313,7 @@ int run_flat_plate_study(const Args& args) {
   write_metrics_header(gt, "resolution ladder with air");
   std::vector<double> Fp, Pp, Im;
   for (double h : ladder) {
-    const Metrics m = run_and_measure(case_file, with({set_dx(h)}, snaps(l0, h)), run_dir(true, l0, h), threads, noise_width);
+    const Metrics m = run_and_measure(case_file, with({set_dx(h)}, snaps(l0, h)), run_dir(true, l0, h), cli, noise_width);
     write_metrics(gt, "air", l0, h, m);
     Fp.push_back(m.F_peak);
     Pp.push_back(m.p_peak);
@@ -334,7 +331,7 @@ int run_flat_plate_study(const Args& args) {
   // 4. what the particle shifting changes (issue 5): the air run at the tier's dx without it (reported)
   {
     const Metrics off = run_and_measure(case_file, with({set_dx(dx)}, shift_off), fs::path(out) / ("air_noshift_dx" + harness::fmt(dx, 4)),
-                                        threads, noise_width);
+                                        cli, noise_width);
     std::ofstream st(fs::path(out) / "shifting.dat");
     write_metrics_header(st, "air, with (the case) and without particle shifting, tier " + tier);
     write_metrics(st, "shifting", l0, dx, air);

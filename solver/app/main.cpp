@@ -1,6 +1,6 @@
 //! \file main.cpp
 //! \brief slamsph command-line entry point: dispatches to the subcommands of commands.hpp and maps
-//! errors to exit codes (InputError -> 2, RunError -> 3). No exit() below main.
+//! errors to exit codes (InputError -> 2, RunError -> 3, Interrupted -> 5). No exit() below main.
 #include <gsl/gsl_errno.h>
 
 #include <cstring>
@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   } catch (const sph::RunError& e) {
     std::cerr << "slamsph " << command << ": run failed: " << e.what() << "\n";
     return 3;
+  } catch (const sph::Interrupted& e) {
+    std::cerr << "slamsph " << command << ": " << e.what() << "\n";
+    return 5;
   } catch (const std::exception& e) {
     std::cerr << "slamsph " << command << ": internal error: " << e.what() << "\n";
     return 4;

@@ -130,7 +130,7 @@ std::vector<std::string> PanelStudy::overrides(const PanelPoint& p) const {
 
 fs::path PanelStudy::run_dir(const std::string& out, const PanelPoint& p) const { return fs::path(out) / p.name; }
 
-void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, int threads) {
+void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, const StudyCli& cli) {
   const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
   const std::string hash = io::fnv1a_hex(run::resolved_text(spec));
   const fs::path dir = s.run_dir(out, p);
@@ -139,20 +139,17 @@ void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string
     std::cout << "panel-study: " << p.name << " reused (" << dir.string() << ")" << std::endl;
     return;
   }
-  run::RunOptions opt;
-  opt.out_dir = dir.string();
-  opt.threads = threads;
-  opt.quiet = true;
+  const run::RunOptions opt = cli.run_options(dir.string());
   std::cout << "panel-study: running " << p.name << " (U = " << p.U << " m/s, deadrise " << p.deadrise << " deg, dx = " << spec.run.dx
             << " m, start " << s.start_gap << " m above the water at " << s.start_velocity(p) << " m/s)" << std::endl;
-  run::run_case(spec, opt);
+  run::run_resumable(spec, opt, "panel-study " + p.name);
   write_run_summary(opt.out_dir);
 }
 
 int run_panel_study(const Args& args) {
   const StudyCli cli = parse_study_cli(args, "panel-study", {"--point"}, {"--list", "--collect"});
   if (cli.help) {
-    std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N]\n"
+    std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N] [--wall-time S]\n"
                  "  --list     print the study points, one per line\n"
                  "  --point P  run point P only (its own folder OUT/P with run.json; cached by configuration hash)\n"
                  "  --collect  measure every point run so far and evaluate the checks (points not run fail)\n"
@@ -162,7 +159,6 @@ int run_panel_study(const Args& args) {
   const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
   const std::string point = cli.values.count("--point") ? cli.values.at("--point") : std::string();
   const bool list = cli.flags.count("--list") > 0, collect = cli.flags.count("--collect") > 0;
-  const int threads = cli.threads;
   const PanelStudy s = read_panel_study(dir, tier);
   if (list) {
     for (const auto& p : s.points) std::cout << p.name << "\n";
@@ -173,7 +169,7 @@ int run_panel_study(const Args& args) {
   if (!point.empty()) {
     for (const auto& p : s.points)
       if (p.name == point) {
-        run_panel_point(s, p, out, threads);
+        run_panel_point(s, p, out, cli);
         return 0;
       }
     std::string names;
@@ -181,7 +177,7 @@ int run_panel_study(const Args& args) {
     throw InputError("--point " + point + " is not a point of " + dir + "/study.toml (its points: " + names + ")");
   }
   if (!collect)
-    for (const auto& p : s.points) run_panel_point(s, p, out, threads);
+    for (const auto& p : s.points) run_panel_point(s, p, out, cli);
   return collect_panel_study(s, out);
 }
 

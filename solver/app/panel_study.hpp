@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "app/study_cli.hpp"
+
 namespace sph::app {
 
 struct PanelPoint {
@@ -44,7 +46,7 @@ struct PanelStudy {
 };
 
 PanelStudy read_panel_study(const std::string& dir, const std::string& tier);
-void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, int threads);
+void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, const StudyCli& cli);
 //! Measures every point, writes the tables and figures' data, records the checks; 1 when one failed.
 int collect_panel_study(const PanelStudy& s, const std::string& out);
 

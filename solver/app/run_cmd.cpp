@@ -34,22 +34,7 @@ int run_run(const Args& args) {
     else if (a == "--threads") opt.threads = parse_threads(value(a));
     else if (a == "--quiet" || a == "-q") opt.quiet = true;
     else if (a == "--restart") opt.restart = value(a);
-    else if (a == "--wall-time") {
-      const std::string v = value(a);
-      int h = 0, m = 0, sec = 0;
-      char tail = 0;
-      double seconds = -1;
-      if (std::sscanf(v.c_str(), "%d:%d:%d%c", &h, &m, &sec, &tail) == 3 && h >= 0 && m >= 0 && m < 60 && sec >= 0 && sec < 60)
-        seconds = 3600.0 * h + 60.0 * m + sec;
-      else {
-        char* end = nullptr;
-        seconds = std::strtod(v.c_str(), &end);
-        if (end == v.c_str() || *end != '\0') seconds = -1;
-      }
-      if (!(seconds > 0) || !std::isfinite(seconds))
-        throw InputError("--wall-time " + v + " is not allowed (seconds > 0, or HH:MM:SS)");
-      opt.wall_time = seconds;
-    }
+    else if (a == "--wall-time") opt.wall_time = parse_wall_time(value(a));
     else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "' (see slamsph run --help)");
     else if (case_file.empty()) case_file = a;
     else throw InputError("unexpected argument '" + a + "'");

@@ -86,15 +86,14 @@ void only_keys(const toml::table& t, const std::string& where, const std::vector
 int run_validate_case(const Args& args) {
   const StudyCli cli = parse_study_cli(args, "validate-case");
   if (cli.help) {
-    std::cout << "usage: slamsph validate-case DIR [--tier default|paper] --out OUT [--threads N] [--quiet]\n"
+    std::cout << "usage: slamsph validate-case DIR [--tier default|paper] --out OUT [--threads N] [--wall-time S] [--quiet]\n"
                  "  runs DIR/case.toml at the tier of DIR/checks.toml into OUT/run (cached by configuration hash),\n"
                  "  writes OUT/sim_*.dat, exp_*.dat, metrics.tex, run_info.tex and check records ($SLAMSPH_CHECK_DIR)\n";
     return 0;
   }
   if (cli.out.empty()) throw InputError("usage: slamsph validate-case DIR --out OUT (see --help)");
   const std::string &dir = cli.dir, &out = cli.out, &tier = cli.tier;
-  run::RunOptions opt;
-  opt.threads = cli.threads;
+  run::RunOptions opt = cli.run_options("");
   opt.quiet = cli.quiet;
 
   // ---- checks.toml: tier overrides, scaling, series, checks ----

@@ -29,10 +29,10 @@ CachedRun run_cached(const run::CaseSpec& spec, const fs::path& run_dir, run::Ru
     std::cout << "validate-case " << spec.id << ": reusing " << run_dir.string() << " (" << r.status << ", config_hash " << r.hash << ")\n";
     return r;
   }
-  fs::remove_all(run_dir);
+  if (run::resumable_checkpoint(run_dir.string(), r.hash).empty()) fs::remove_all(run_dir);  // else: continued below
   opt.out_dir = run_dir.string();
   try {
-    if (run::run_case(spec, opt).status == "completed") write_run_summary(opt.out_dir);
+    if (run::run_resumable(spec, opt, "validate-case " + spec.id).status == "completed") write_run_summary(opt.out_dir);
     r.ok = true;
     r.status = "completed";
   } catch (const RunError& e) {

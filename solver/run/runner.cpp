@@ -373,6 +373,28 @@ std::string cached_run_status(const std::string& dir, const std::string& hash) {
   return "";
 }
 
+std::string resumable_checkpoint(const std::string& dir, const std::string& hash) {
+  const std::string j = read_text((std::filesystem::path(dir) / "run.json").string());
+  if (j.find("\"config_hash\": \"" + hash + "\"") == std::string::npos || j.find("\"status\": \"interrupted\"") == std::string::npos)
+    return "";
+  const std::string key = "continue with --restart ";
+  const std::size_t k = j.find(key);
+  if (k == std::string::npos) return "";
+  const std::size_t e = j.find('"', k + key.size());
+  const std::string cp = j.substr(k + key.size(), e == std::string::npos ? std::string::npos : e - k - key.size());
+  return std::filesystem::exists(cp) ? cp : "";
+}
+
+RunSummary run_resumable(const CaseSpec& spec, RunOptions opt, const std::string& what) {
+  opt.restart = resumable_checkpoint(opt.out_dir, io::fnv1a_hex(resolved_text(spec)));
+  if (!opt.restart.empty()) std::cout << what << ": continuing the interrupted run from " << opt.restart << std::endl;
+  RunSummary s = run_case(spec, opt);
+  if (s.status == "interrupted")
+    throw Interrupted(what + ": the run " + opt.out_dir + " was interrupted at t = " + std::to_string(s.t) + " s (checkpoint " +
+                      s.checkpoint + "); run the same command again to continue it");
+  return s;
+}
+
 RunSummary run_case(const CaseSpec& spec, const RunOptions& options) {
   switch (cases::builder_dimension(spec.builder, spec.dim)) {
     case 1: return run_d<1>(spec, options);

@@ -34,6 +34,13 @@ std::string read_text(const std::string& path);
 //! configuration hash, "failed" when it failed with this hash and this binary's git sha (a deterministic
 //! failure of the same engine), "" otherwise (run again).
 std::string cached_run_status(const std::string& dir, const std::string& config_hash);
+//! The checkpoint an interrupted run in `dir` left (run.json: same configuration hash, status "interrupted",
+//! the file present), or "".
+std::string resumable_checkpoint(const std::string& dir, const std::string& config_hash);
+//! For the validation drivers: runs `spec` into opt.out_dir, continuing from the checkpoint of an interrupted
+//! run of the same configuration there (resumable_checkpoint); throws Interrupted (naming the checkpoint and
+//! the way to continue) when this run is interrupted in turn, so that no partial run is analysed.
+RunSummary run_resumable(const CaseSpec& spec, RunOptions opt, const std::string& what);
 
 //! Runs the case; on a failing run (RunError) writes the last snapshot and run.json with status
 //! "failed", then rethrows.

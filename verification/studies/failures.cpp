@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -84,15 +85,20 @@ int main(int argc, char** argv) {
     sph::io::TableReader top(args.checks, "");
     sph::harness::CheckLog log("failures");
     int k = 0;
+    std::set<std::string> started;
     for (const toml::table* t : top.tables("scenario")) {
       sph::io::TableReader r(*t, "scenario[" + std::to_string(k++) + "]");
       const std::string name = r.string("name", std::nullopt), why = r.string("why", std::nullopt);
       const auto a = r.strings("args", {}, {}), expect = r.strings("expect", {}, {});
       const bool with_out = r.boolean("out", false);
       const long want = r.integer("exit", std::nullopt, 0, 255);
+      // scenarios with the same `folder` share their output folder (the first one starts it empty): a run
+      // interrupted by one scenario is continued by the next
+      const std::string folder = r.string("folder", "scenario" + std::to_string(k));
       r.finish();
-      const fs::path dir = fs::absolute(fs::path(args.out)) / ("scenario" + std::to_string(k));
-      fs::remove_all(dir);
+      const fs::path dir = fs::absolute(fs::path(args.out)) / folder;
+      if (!started.count(folder)) fs::remove_all(dir);
+      started.insert(folder);
       fs::create_directories(dir);
       std::string cmd = "cd " + quote(root.string()) + " && " + quote(exe.string());
       for (const auto& s : a) cmd += " " + quote(s);

@@ -1,7 +1,11 @@
 //! \file make_body.cpp
 //! \brief make_body<D>: the RigidBody<D> of [[body]] k (method.md §5): mass, inertia (0: left to the
 //! builder, which knows the body's shape), motion, initial velocity (3D: and angular velocity), locks.
+#include <Eigen/Cholesky>
+#include <string>
+
 #include "cases/builders.hpp"
+#include "core/error.hpp"
 
 namespace sph::cases {
 
@@ -23,6 +27,10 @@ RigidBody<D> make_body(const run::CaseSpec& spec, int k, const Vec<D>& x_c) {
     b.inertia << bs.inertia_3d[0], bs.inertia_products[0], bs.inertia_products[1],  //
         bs.inertia_products[0], bs.inertia_3d[1], bs.inertia_products[2],         //
         bs.inertia_products[1], bs.inertia_products[2], bs.inertia_3d[2];
+    if (!b.inertia.isZero(0.0) && b.inertia.llt().info() != Eigen::Success)
+      throw InputError("body[" + std::to_string(k) + "].inertia and inertia_products of \"" + bs.name +
+                       "\" do not form a positive definite tensor (allowed: all zero for the builder's uniform body, or a "
+                       "physical inertia: positive moments, each below the sum of the other two, small enough products)");
     if (!b.prescribed)
       for (int d = 0; d < 3; ++d) b.omega[d] = bs.angular_velocity[static_cast<std::size_t>(d)];
   } else {

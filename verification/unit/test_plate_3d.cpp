@@ -78,6 +78,8 @@ BOOST_AUTO_TEST_CASE(bad_plates_and_body_keys_rejected) {
       {"a 3D inertia of two entries", "body.plate.inertia=[1.0, 2.0]", "body[0].inertia"},
       {"an unknown lock", "body.plate.lock=[\"rw\"]", "body[0].lock"},
       {"an angular velocity of the wrong size", "body.plate.angular_velocity=[1.0]", "body[0].angular_velocity"},
+      {"a singular inertia tensor", "body.plate.inertia=[1.0, 0.0, 0.0]", "body[0].inertia"},
+      {"products of inertia too large", "body.plate.inertia_products=[5.0, 0.0, 0.0]", "body[0].inertia"},
   };
   for (const auto& r : rules) {
     const std::string msg = rejection({r.set});

@@ -116,10 +116,12 @@ int main(int argc, char** argv) {
         E_ref = energy();
         p_ref = bottom();
       }
-      if (sim.step_count() % 500 == 0)
-        hist << sim.step_count() << " " << sim.time() << " " << (energy() - E0) / E_scale << " " << (std::isnan(p_ref) ? NAN : bottom() / p_ref)
-             << " " << umax() << " " << (parts()[0] - P0[0]) / E_scale << " " << (parts()[1] - P0[1]) / E_scale << " "
-             << (parts()[2] - P0[2]) / E_scale << "\n";
+      if (sim.step_count() % 500 == 0) {
+        const auto P = parts();
+        hist << sim.step_count() << " " << sim.time() << " " << (P[0] + P[1] + P[2] - E0) / E_scale << " "
+             << (std::isnan(p_ref) ? NAN : bottom() / p_ref) << " " << umax() << " " << (P[0] - P0[0]) / E_scale << " "
+             << (P[1] - P0[1]) / E_scale << " " << (P[2] - P0[2]) / E_scale << "\n";
+      }
     }
     const Real E1 = energy(), p1 = bottom();
     {  // mean rise of each initial row over the run, and its mean density change

@@ -47,6 +47,14 @@ class CellList {
     return idx;
   }
 
+  //! The cell of a position as integer coordinates (clamped to the grid), and its index.
+  std::array<long, 3> coords(const Vec<D>& x) const {
+    std::array<long, 3> k{0, 0, 0};
+    for (int d = 0; d < D; ++d) k[static_cast<std::size_t>(d)] = coord(x[d], d);
+    return k;
+  }
+  long index_of(const std::array<long, 3>& k) const { return (k[2] * n_[1] + k[1]) * n_[0] + k[0]; }
+
   //! Counting sort of the positions by cell; returns `order` (sorted k holds old order[k]).
   //! After the caller permutes its arrays with `order`, cell c holds particles [start(c), start(c+1)).
   const std::vector<Index>& build(const std::vector<Vec<D>>& x) {
@@ -71,6 +79,27 @@ class CellList {
     visit_ranges(x, [&](Index lo, Index hi) {
       for (Index b = lo; b < hi; ++b) f(b);
     });
+  }
+
+  //! Ranges f(lo, hi) covering the visit of EVERY position in cell k: per row of cells along axis 0 within
+  //! kSubcells rows of k (the ball of radius R = kSubcells cells about any point of cell k reaches no
+  //! further), the cells within kSubcells columns of k, clamped to the grid; rows in the order of
+  //! visit_ranges, so a gather that tests the distance keeps the same particles in the same order as
+  //! through visit_ranges (test_neighbors). In 2D, 5 x 5 cells: 95 candidates for 40 neighbours (2.4
+  //! per neighbour against 2.0) but shared by the 3.8 particles of a cell.
+  template <class F>
+  void visit_block(const std::array<long, 3>& k, F&& f) const {
+    std::array<long, 3> k_lo{0, 0, 0}, k_hi{0, 0, 0};
+    for (int d = 0; d < D; ++d) {
+      const std::size_t i = static_cast<std::size_t>(d);
+      k_lo[i] = std::max(k[i] - kSubcells, 0L);
+      k_hi[i] = std::min(k[i] + kSubcells, n_[d] - 1);
+    }
+    for (long k2 = k_lo[2]; k2 <= k_hi[2]; ++k2)
+      for (long k1 = k_lo[1]; k1 <= k_hi[1]; ++k1) {
+        const long row = (k2 * n_[1] + k1) * n_[0];
+        f(start_[static_cast<std::size_t>(row + k_lo[0])], start_[static_cast<std::size_t>(row + k_hi[0]) + 1]);
+      }
   }
 
   //! The same particles as contiguous index ranges f(lo, hi), one per row of cells along axis 0.

@@ -30,6 +30,11 @@ struct GatherFilter {
   bool keeps(Index j) const { return phase == nullptr || (phase[j] == want && j < limit); }
 };
 
+//! Particles per chunk of a sweep's dynamic schedule (`schedule(dynamic, kSweepChunk)`): each particle's sums
+//! are its own, so the schedule does not change a result; dynamic chunks even out the sweeps' uneven work
+//! (particles near walls and the free surface do more), and consecutive particles share the candidate block.
+constexpr int kSweepChunk = 256;
+
 template <int D>
 struct PairBuffer {
   int n = 0;                             //!< neighbours collected
@@ -41,9 +46,15 @@ struct PairBuffer {
   std::vector<Real> s;                   //!< per-pair scratch of the caller
 
   //! Collects the particles j of `cells` (positions x) with 0 < |x_a - x_j|^2 < r2_max that `only` keeps.
+  //! In 2D through the candidate block of x_a's cell (kept while the next particles stay in that cell:
+  //! the positions must not change while the buffer lives; forget() after moving them).
   void gather(const CellList<D>& cells, const std::vector<Vec<D>>& x, const Vec<D>& x_a, Real r2_max,
               const GatherFilter& only = {}) {
     n = 0;
+    if constexpr (D == 2) {
+      gather_block(block(cells, x, x_a, only), x_a, r2_max);
+      return;
+    }
     cells.visit_ranges(x_a, [&](Index lo, Index hi) {
       const std::size_t need = static_cast<std::size_t>(n + (hi - lo)) + kSlack;
       if (need > b.size()) grow(need);
@@ -72,6 +83,11 @@ struct PairBuffer {
       rr[k] = std::sqrt(q[k]);
       ir[k] = 1.0 / rr[k];
     }
+  }
+
+  //! Drops the cached candidate blocks (after the positions they were copied from have changed).
+  void forget() {
+    for (auto& bl : blocks_) bl.cells = nullptr;
   }
 
   Vec<D> rvec(int k) const {
@@ -139,6 +155,107 @@ struct PairBuffer {
     return m;
   }
 #endif
+
+  //! The candidates of one cell's block (CellList::visit_block), filtered by `only` and de-interleaved
+  //! once for all the particles in that cell (2D).
+  struct Block {
+    const CellList<D>* cells = nullptr;
+    const Vec<D>* x = nullptr;
+    GatherFilter only;
+    long cell = -1;
+    int n = 0;
+    std::vector<Real> cx, cy;
+    std::vector<Index> j;
+  };
+  std::array<Block, 2> blocks_;  // two slots: a sweep alternates between the fluid and the wall cell lists
+  int next_slot_ = 0;
+
+  static bool same(const GatherFilter& p, const GatherFilter& q) {
+    return p.phase == q.phase && p.want == q.want && p.limit == q.limit;
+  }
+
+  const Block& block(const CellList<D>& cells, const std::vector<Vec<D>>& x, const Vec<D>& x_a, const GatherFilter& only) {
+    const std::array<long, 3> k = cells.coords(x_a);
+    const long cell = cells.index_of(k);
+    Block* bl = nullptr;
+    for (auto& c : blocks_)
+      if (c.cells == &cells && c.x == x.data() && same(c.only, only)) bl = &c;
+    if (bl != nullptr && bl->cell == cell) return *bl;
+    if (bl == nullptr) {
+      bl = &blocks_[static_cast<std::size_t>(next_slot_)];
+      next_slot_ = 1 - next_slot_;
+    }
+    bl->cells = &cells;
+    bl->x = x.data();
+    bl->only = only;
+    bl->cell = cell;
+    int m = 0;
+    cells.visit_block(k, [&](Index lo, Index hi) {
+      const std::size_t need = static_cast<std::size_t>(m + (hi - lo)) + kSlack;
+      if (need > bl->j.size()) {
+        std::size_t cap = bl->j.empty() ? 256 : 2 * bl->j.size();
+        while (cap < need) cap *= 2;
+        bl->cx.resize(cap);
+        bl->cy.resize(cap);
+        bl->j.resize(cap);
+      }
+      Real *cx = bl->cx.data(), *cy = bl->cy.data();
+      Index* jj = bl->j.data();
+      for (Index j = lo; j < hi; ++j) {  // branch-free compaction: write always, advance if kept
+        const Vec<D>& xj = x[static_cast<std::size_t>(j)];
+        cx[m] = xj[0];
+        cy[m] = xj[D >= 2 ? 1 : 0];
+        jj[m] = j;
+        m += static_cast<int>(only.keeps(j));
+      }
+    });
+    bl->n = m;
+    return *bl;
+  }
+
+  //! The distance test over a candidate block (2D), eight at a time with AVX-512.
+  void gather_block(const Block& bl, const Vec<D>& x_a, Real r2_max) {
+    const std::size_t need = static_cast<std::size_t>(bl.n) + kSlack;
+    if (need > b.size()) grow(need);
+    const Real *cx = bl.cx.data(), *cy = bl.cy.data();
+    const Index* jj = bl.j.data();
+    const int nc = bl.n;
+    int m = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    Real *rx = r_ab[0].data(), *ry = r_ab[1].data(), *q2 = r2.data();  // locals: the stores cannot alias them
+    Index* bb = b.data();
+    const __m512d xa = _mm512_set1_pd(x_a[0]), ya = _mm512_set1_pd(x_a[1]), r2m = _mm512_set1_pd(r2_max);
+    const __m512d zero = _mm512_setzero_pd();
+    for (int j = 0; j < nc; j += 8) {
+      const int cnt = nc - j < 8 ? nc - j : 8;
+      const __mmask8 tail = static_cast<__mmask8>(cnt == 8 ? 0xFF : (1u << cnt) - 1u);
+      const __m512d dX = _mm512_sub_pd(xa, _mm512_maskz_loadu_pd(tail, cx + j));
+      const __m512d dY = _mm512_sub_pd(ya, _mm512_maskz_loadu_pd(tail, cy + j));
+      const __m512d q = _mm512_add_pd(_mm512_mul_pd(dX, dX), _mm512_mul_pd(dY, dY));
+      const __mmask8 k = _mm512_mask_cmp_pd_mask(tail, q, r2m, _CMP_LT_OQ) & _mm512_cmp_pd_mask(q, zero, _CMP_NEQ_OQ);
+      _mm512_storeu_pd(rx + m, _mm512_maskz_compress_pd(k, dX));
+      _mm512_storeu_pd(ry + m, _mm512_maskz_compress_pd(k, dY));
+      _mm512_storeu_pd(q2 + m, _mm512_maskz_compress_pd(k, q));
+      _mm512_storeu_si512(bb + m, _mm512_maskz_compress_epi64(k, _mm512_maskz_loadu_epi64(tail, jj + j)));
+      m += __builtin_popcount(static_cast<unsigned>(k));
+    }
+#else
+    Index* bb = b.data();
+    Real *q2 = r2.data(), *rx = r_ab[0].data(), *ry = r_ab[D >= 2 ? 1 : 0].data();
+    for (int j = 0; j < nc; ++j) {  // branch-free compaction
+      const Real dx = x_a[0] - cx[j], dy = x_a[D >= 2 ? 1 : 0] - cy[j];
+      Real q = 0.0;  // summed as in gather_range
+      q += dx * dx;
+      q += dy * dy;
+      bb[m] = jj[j];
+      rx[m] = dx;
+      ry[m] = dy;
+      q2[m] = q;
+      m += static_cast<int>((q < r2_max) & (q != 0.0));
+    }
+#endif
+    n = m;
+  }
 
   void grow(std::size_t need) {
     std::size_t cap = b.empty() ? 256 : 2 * b.size();

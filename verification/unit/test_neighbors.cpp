@@ -68,7 +68,7 @@ void check_gather(unsigned seed) {
   for (std::size_t k = 0; k < x.size(); ++k) xs[k] = x[static_cast<std::size_t>(order[k])], ps[k] = phase[static_cast<std::size_t>(order[k])];
   sph::PairBuffer<D> nb;
   const Real r2 = 9.0 * h * h;
-  long mismatches = 0, pairs = 0, unsorted = 0;
+  long mismatches = 0, pairs = 0, unsorted = 0, reordered = 0;
   std::vector<Vec<D>> centres(xs.begin(), xs.end());
   for (int i = 0; i < 50; ++i) centres.push_back(Vec<D>::NullaryExpr([&] { return (n + 2) * dx * U(rng) - dx; }));  // also off-lattice, outside
   for (int filtered = 0; filtered < 2; ++filtered) {
@@ -80,6 +80,15 @@ void check_gather(unsigned seed) {
       std::vector<Index> got_sorted = got;
       std::sort(got_sorted.begin(), got_sorted.end());
       mismatches += got_sorted != want;
+      // and in the order of the per-point visit (CellList::visit): in 2D the gather runs over the candidate
+      // block of the point's cell, which must keep the neighbours in that order (the sums, and so every
+      // result, are then those of the visit)
+      std::vector<Index> visit_order;
+      cells.visit(c, [&](Index j) {
+        const Real q = (c - xs[static_cast<std::size_t>(j)]).squaredNorm();
+        if (q < r2 && q != 0.0 && (!filtered || ps[static_cast<std::size_t>(j)] == 0)) visit_order.push_back(j);
+      });
+      reordered += got != visit_order;
       pairs += nb.n;
       for (int k = 0; k < nb.n; ++k) {  // the stored geometry belongs to the stored index
         const Vec<D> r = c - xs[static_cast<std::size_t>(nb.b[static_cast<std::size_t>(k)])];
@@ -91,6 +100,9 @@ void check_gather(unsigned seed) {
   SPH_CHECK(log().at_most("gather_" + d + "D_sets_differ_from_brute_force", static_cast<double>(mismatches), 0,
                           "every point (particles, random points inside and outside the grid; all and phase-0 only) must "
                           "see exactly the particles a brute-force search finds within 3h"));
+  SPH_CHECK(log().at_most("gather_" + d + "D_order_differs_from_visit", static_cast<double>(reordered), 0,
+                          "the gathered neighbours come in the visit order of CellList::visit (rows, then index), "
+                          "whatever candidate set the gather scans"));
   SPH_CHECK(log().at_most("gather_" + d + "D_pairs_with_wrong_geometry", static_cast<double>(unsorted), 0,
                           "r_ab and r^2 stored with each neighbour are those of that neighbour"));
   SPH_CHECK(log().at_least("gather_" + d + "D_pairs_seen", static_cast<double>(pairs), 1000,

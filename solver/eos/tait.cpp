@@ -2,6 +2,7 @@
 //! \brief Tait EOS construction, validation and option parsing (paper Eq. 6, 10; method.md §3.1).
 #include "eos/tait.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -25,6 +26,8 @@ Tait::Tait(Real rho0, Real c0, Real gamma, bool clip_negative)
   require(std::isfinite(gamma) && gamma > 1.0, "gamma", gamma, "finite and > 1");
   B_ = c0 * c0 * rho0 / gamma;
   p_min_ = clip_negative ? 0.0 : -B_;
+  half_ = 0.5 * (gamma - 1.0);
+  if (half_ == std::floor(half_) && half_ >= 1.0 && half_ <= 8.0) half_int_ = static_cast<int>(half_);
 }
 
 PressureCutoff parse_pressure_cutoff(const std::string& value, const std::string& key) {

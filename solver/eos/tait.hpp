@@ -40,11 +40,22 @@ class Tait {
 
   //! Eq. 6 (with the cut-off when enabled) [Pa].
   Real pressure(Real rho) const {
-    const Real p = B_ * (std::pow(rho / rho0_, gamma_) - 1.0);
+    const Real p = pressure_raw(rho);
     return p < p_min_ ? p_min_ : p;
   }
-  //! Eq. 6 without any cut-off [Pa].
-  Real pressure_raw(Real rho) const { return B_ * (std::pow(rho / rho0_, gamma_) - 1.0); }
+  //! Eq. 6 without any cut-off [Pa]: (rho/rho0)^gamma = x q^2 with q = x^((gamma-1)/2), the factor of
+  //! c(rho), so that pressure and sound speed share one power (none for an odd integer gamma, water's 7).
+  Real pressure_raw(Real rho) const {
+    const Real x = rho / rho0_, q = half_power(x);
+    return B_ * (x * q * q - 1.0);
+  }
+  //! p(rho) and c(rho) together (the hot loop of the time stepping): one power of x.
+  void state(Real rho, Real& p, Real& c) const {
+    const Real x = rho / rho0_, q = half_power(x);
+    const Real pr = B_ * (x * q * q - 1.0);
+    p = pr < p_min_ ? p_min_ : pr;
+    c = c0_ * q;
+  }
   //! Eq. 10, the inverse EOS; requires p > -B [kg/m^3].
   Real density(Real p) const { return rho0_ * std::pow(1.0 + p / B_, 1.0 / gamma_); }
   //! Exact hydrostatic pressure at `depth` [m] below a level of pressure p_top [Pa] under gravity g [m/s^2],
@@ -54,10 +65,20 @@ class Tait {
     return B_ * (std::pow(std::pow(1.0 + p_top / B_, k) + k * rho0_ * g * depth / B_, 1.0 / k) - 1.0);
   }
   //! c = sqrt(dp/drho) = c0 (rho/rho0)^((gamma-1)/2) [m/s].
-  Real sound_speed(Real rho) const { return c0_ * std::pow(rho / rho0_, 0.5 * (gamma_ - 1.0)); }
+  Real sound_speed(Real rho) const { return c0_ * half_power(rho / rho0_); }
 
  private:
+  //! x^((gamma-1)/2): repeated products when the exponent is an integer 1..8 (gamma = 3, 5, 7, ...), else pow.
+  Real half_power(Real x) const {
+    if (half_int_ == 0) return std::pow(x, half_);
+    Real q = x;
+    for (int k = 1; k < half_int_; ++k) q *= x;
+    return q;
+  }
+
   Real rho0_, c0_, gamma_, B_, p_min_;
+  Real half_ = 0;    //!< (gamma - 1)/2
+  int half_int_ = 0; //!< half_ when it is an integer in 1..8, else 0
 };
 
 //! The per-phase cut-off flag implied by `cutoff` for a phase that is (or is not) the heavy phase.

@@ -10,6 +10,7 @@
 //! particle and body in body_force[a * n_bodies + k], body_torque[...] (summed in index order afterwards).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "bodies/rigid_body.hpp"
@@ -23,13 +24,20 @@
 
 namespace sph::physics {
 
+//! Per-particle factors of the pairs, formed once per evaluation instead of once per pair: V = m/rho and
+//! sqrt(rho) of the fluid particles, sqrt(rho_k) of the wall dummies (layout of w.rho_k).
+struct RateScratch {
+  std::vector<Real> V, sqrt_rho, sqrt_rho_w;
+};
+
 //! `solver` serves fluid-fluid pairs, `wall_solver` fluid-wall pairs (numerics.wall_riemann).
 template <int D, class Solver, class WallSolver>
 void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells,
                        const CellList<D>& wall_cells, const std::vector<eos::Tait>& eos,
                        const kernels::Gaussian<D>& W, const Solver& solver, const WallSolver& wall_solver, const Vec<D>& g,
                        std::vector<Real>& drho, std::vector<Vec<D>>& du, const std::vector<Vec<D>>& body_centres,
-                       std::vector<Vec<D>>& body_force, std::vector<Angular<D>>& body_torque, bool well_balanced) {
+                       std::vector<Vec<D>>& body_force, std::vector<Angular<D>>& body_torque, bool well_balanced,
+                       RateScratch& scratch) {
   const std::size_t n_bodies = body_centres.size();
   const Real h = W.h();
   const Real r2_max = W.support_radius2();
@@ -40,6 +48,22 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
   const Real* u_w = w.u.empty() ? nullptr : w.u[0].data();
   const Real *rho_f = f.rho.data(), *p_f = f.p.data(), *c_f = f.c.data(), *m_f = f.m.data();
   const Real *rho_w = w.rho_k.data(), *p_w = w.p_k.data(), *c_w = w.c_k.data();
+  const Index n_all = static_cast<Index>(f.x.size());
+  scratch.V.resize(f.x.size());
+  scratch.sqrt_rho.resize(f.x.size());
+  scratch.sqrt_rho_w.resize(w.rho_k.size());
+  Real *V_f = scratch.V.data(), *sr_f = scratch.sqrt_rho.data(), *sr_w = scratch.sqrt_rho_w.data();
+  const Index n_wk = static_cast<Index>(w.rho_k.size());
+#pragma omp parallel
+  {
+#pragma omp for schedule(static) nowait
+    for (Index b = 0; b < n_all; ++b) {
+      V_f[b] = m_f[b] / rho_f[b];
+      sr_f[b] = std::sqrt(rho_f[b]);
+    }
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n_wk; ++i) sr_w[i] = std::sqrt(rho_w[i]);
+  }
 #pragma omp parallel
   {
     PairBuffer<D> nb;
@@ -47,23 +71,25 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
     for (Index a = 0; a < f.n_local; ++a) {
       const Vec<D> x_a = f.x[a];
       const Vec<D> u_a = f.u[a];
-      const Real rho_a = f.rho[a], p_a = f.p[a], c_a = f.c[a];
+      const Real rho_a = f.rho[a], p_a = f.p[a], c_a = f.c[a], sqrt_rho_a = sr_f[a];
       Real s_rho = 0.0, s_u0 = 0.0, s_u1 = 0.0, s_u2 = 0.0;
-      // one pair (L = b, R = a): adds the continuity and momentum terms, returns p* F
-      auto pair = [&](const auto& pair_solver, int k, const riemann::FaceState& L, Real u_R, Real V_b) {
-        const Real r = nb.r[static_cast<std::size_t>(k)], F = nb.F[static_cast<std::size_t>(k)];
+      // one pair (L = b, R = a): its continuity term (u* - u_R) F r V_b and p* F. The loops below add them
+      // to their own reduction variables: a lambda that added to captured sums made GCC sum the lanes in
+      // order, one after the other (a serial chain of scalar adds in the vector loop)
+      struct Terms {
+        Real rho, pF;
+      };
+      auto pair = [&](const auto& pair_solver, int k, const riemann::FaceState& L, Real sqrt_rho_L, Real u_R, Real V_b) {
+        const std::size_t kk = static_cast<std::size_t>(k);
+        const Real r = nb.r[kk], F = nb.F[kk], inv_r = nb.inv_r[kk];
         const riemann::FaceState R{rho_a, u_R, p_a, c_a};
         Real g_r = 0.0;
         for (int d = 0; d < D; ++d) g_r += g[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
         // well-balanced u*: p_L - p_R less its hydrostatic part rho~ g . (r_b - r_a) (numerics.well_balanced)
         const Real dp_hydro = -wb * (2.0 * L.rho * rho_a / (L.rho + rho_a)) * g_r;
-        const riemann::StarState st = pair_solver(L, R, riemann::PairGeometry{h, r, dp_hydro});
-        s_rho += (st.u_star - R.u) * F * r * V_b;
-        const Real pF = st.p_star * F;
-        s_u0 += pF * V_b * nb.r_ab[0][static_cast<std::size_t>(k)];
-        if constexpr (D >= 2) s_u1 += pF * V_b * nb.r_ab[1][static_cast<std::size_t>(k)];
-        if constexpr (D >= 3) s_u2 += pF * V_b * nb.r_ab[2][static_cast<std::size_t>(k)];
-        return pF;
+        const riemann::StarState st =
+            star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, dp_hydro), sqrt_rho_L, sqrt_rho_a);
+        return Terms{(st.u_star - R.u) * F * r * V_b, st.p_star * F};
       };
       // u . e_ab of velocity u (packed, index j) along pair k
       auto normal_speed = [&](const Real* u, std::size_t j, int k) {
@@ -80,10 +106,16 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
       nb.kernel(W, true);
       const int n_f = nb.n;
       const Index* bf = nb.b.data();
+      const Real *rx = nb.r_ab[0].data(), *ry = nb.r_ab[D >= 2 ? 1 : 0].data(), *rz = nb.r_ab[D >= 3 ? 2 : 0].data();
 #pragma omp simd reduction(+ : s_rho, s_u0, s_u1, s_u2)
       for (int k = 0; k < n_f; ++k) {
         const std::size_t b = static_cast<std::size_t>(bf[k]);
-        pair(solver, k, riemann::FaceState{rho_f[b], normal_speed(u_f, b, k), p_f[b], c_f[b]}, own_speed(k), m_f[b] / rho_f[b]);
+        const Real V_b = V_f[b];
+        const Terms t = pair(solver, k, riemann::FaceState{rho_f[b], normal_speed(u_f, b, k), p_f[b], c_f[b]}, sr_f[b], own_speed(k), V_b);
+        s_rho += t.rho;
+        s_u0 += t.pF * V_b * rx[k];
+        if constexpr (D >= 2) s_u1 += t.pF * V_b * ry[k];
+        if constexpr (D >= 3) s_u2 += t.pF * V_b * rz[k];
       }
       for (std::size_t j = static_cast<std::size_t>(a) * n_bodies, e = j + n_bodies; j < e; ++j) {
         body_force[j].setZero();
@@ -96,11 +128,17 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
         const int n_w = nb.n;
         const Index* bw = nb.b.data();
         Real* pF_w = nb.s.data();
+        const Real *wx = nb.r_ab[0].data(), *wy = nb.r_ab[D >= 2 ? 1 : 0].data(), *wz = nb.r_ab[D >= 3 ? 2 : 0].data();
 #pragma omp simd reduction(+ : s_rho, s_u0, s_u1, s_u2)
         for (int k = 0; k < n_w; ++k) {
           const std::size_t b = static_cast<std::size_t>(bw[k]);
           const std::size_t i = b * n_phases + k_a;  // Eq. 10 with the EOS of a's phase
-          pF_w[k] = pair(wall_solver, k, riemann::FaceState{rho_w[i], normal_speed(u_w, b, k), p_w[i], c_w[i]}, own_speed(k), V_w);
+          const Terms t = pair(wall_solver, k, riemann::FaceState{rho_w[i], normal_speed(u_w, b, k), p_w[i], c_w[i]}, sr_w[i], own_speed(k), V_w);
+          pF_w[k] = t.pF;
+          s_rho += t.rho;
+          s_u0 += t.pF * V_w * wx[k];
+          if constexpr (D >= 2) s_u1 += t.pF * V_w * wy[k];
+          if constexpr (D >= 3) s_u2 += t.pF * V_w * wz[k];
         }
         if (n_bodies > 0) {
           const Real V_a = f.m[a] / rho_a;

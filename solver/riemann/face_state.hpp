@@ -17,13 +17,20 @@ struct FaceState {
   Real c;
 };
 
-//! Pair geometry used by the dissipation limiter: smoothing length h and distance r = |r_a - r_b| [m];
-//! dp_hydro: the hydrostatic part of p_L - p_R [Pa], removed from the u* of the pressure-based solvers
-//! (numerics.well_balanced; 0: the paper's Eq. 4).
+//! Pair geometry used by the dissipation limiter: smoothing length h, distance r = |r_a - r_b| [m] and
+//! inv_r = 1/r [1/m] (the pair loop has both); dp_hydro: the hydrostatic part of p_L - p_R [Pa], removed
+//! from the u* of the pressure-based solvers (numerics.well_balanced; 0: the paper's Eq. 4).
 struct PairGeometry {
   Real h;
   Real r;
-  Real dp_hydro = 0;
+  Real inv_r;
+  Real dp_hydro;
+  PairGeometry(Real h_, Real r_, Real dp_hydro_ = 0) : h(h_), r(r_), inv_r(1.0 / r_), dp_hydro(dp_hydro_) {}
+  //! With 1/r already at hand (the pair loop): no division.
+  static PairGeometry with_inv_r(Real h_, Real r_, Real inv_r_, Real dp_hydro_) { return {h_, r_, inv_r_, dp_hydro_, 0}; }
+
+ private:
+  PairGeometry(Real h_, Real r_, Real inv_r_, Real dp_hydro_, int) : h(h_), r(r_), inv_r(inv_r_), dp_hydro(dp_hydro_) {}
 };
 
 //! Star (interface) values: normal velocity u* [m/s] and pressure p* [Pa].
@@ -31,5 +38,13 @@ struct StarState {
   Real u_star;
   Real p_star;
 };
+
+//! The pair solve as the rate sweep calls it, with sqrt(rho_L), sqrt(rho_R) that it keeps per particle:
+//! solvers that need no square root of the densities ignore them (pvrs_limited.hpp overloads this).
+template <class Solver>
+StarState star(const Solver& solver, const FaceState& L, const FaceState& R, const PairGeometry& g, Real /*sqrt_rho_L*/,
+               Real /*sqrt_rho_R*/) {
+  return solver(L, R, g);
+}
 
 }  // namespace sph::riemann

@@ -39,19 +39,32 @@ struct PvrsLimited {
   //! alpha of Eq. 5 (paper: 0.03), from numerics.limiter_alpha.
   Real alpha;
   StarState operator()(const FaceState& L, const FaceState& R, const PairGeometry& g) const {
+    return solve(L, R, g, std::sqrt(L.rho), std::sqrt(R.rho));
+  }
+  //! The same with sqrt(rho_L), sqrt(rho_R) given, and one division for the three denominators
+  //! d_z = Z_L + Z_R, d_rho = rho_L + rho_R, d_s = sqrt(rho_L) + sqrt(rho_R): P = 1/(d_z d_rho d_s),
+  //! 1/d_z = P d_rho d_s and so on (divisions bound the vectorised pair loop; the product stays far from
+  //! overflow: about 1e13 for water).
+  StarState solve(const FaceState& L, const FaceState& R, const PairGeometry& g, Real sqrt_rho_L, Real sqrt_rho_R) const {
     const Real z_L = L.rho * L.c;
     const Real z_R = R.rho * R.c;
-    const Real inv_z = 1.0 / (z_L + z_R);
+    const Real d_z = z_L + z_R, d_rho = L.rho + R.rho, d_s = sqrt_rho_L + sqrt_rho_R;
+    const Real P = 1.0 / (d_z * d_rho * d_s);
+    const Real inv_z = P * (d_rho * d_s);
     const Real du = L.u - R.u;
     const Real u_star = (z_L * L.u + z_R * R.u + (L.p - R.p - g.dp_hydro)) * inv_z;
     // branch-free (the pair loops vectorise): in expansion max(du, 0) = 0 adds exactly nothing
-    const Real sqrt_rho_L = std::sqrt(L.rho), sqrt_rho_R = std::sqrt(R.rho);
-    const Real rho_tilde = 2.0 * L.rho * R.rho / (L.rho + R.rho);
-    const Real half_c_RL = 0.5 * (R.c * R.rho * sqrt_rho_R + L.c * L.rho * sqrt_rho_L) / (sqrt_rho_L + sqrt_rho_R);
+    const Real rho_tilde = 2.0 * L.rho * R.rho * (P * (d_z * d_s));
+    const Real half_c_RL = 0.5 * (R.c * R.rho * sqrt_rho_R + L.c * L.rho * sqrt_rho_L) * (P * (d_z * d_rho));
     const Real p_star = (z_R * L.p + z_L * R.p) * inv_z +
-                        std::max(du, 0.0) * std::min(0.25 * alpha * g.h * (R.c + L.c) * rho_tilde / g.r, half_c_RL);
+                        std::max(du, 0.0) * std::min(0.25 * alpha * g.h * (R.c + L.c) * rho_tilde * g.inv_r, half_c_RL);
     return {u_star, p_star};
   }
 };
+
+inline StarState star(const PvrsLimited& solver, const FaceState& L, const FaceState& R, const PairGeometry& g,
+                      Real sqrt_rho_L, Real sqrt_rho_R) {
+  return solver.solve(L, R, g, sqrt_rho_L, sqrt_rho_R);
+}
 
 }  // namespace sph::riemann

@@ -143,8 +143,7 @@ void Simulation<D>::update_eos() {
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {
     const eos::Tait& e = eos_[static_cast<std::size_t>(fluid_.phase[a])];
-    fluid_.p[a] = e.pressure(fluid_.rho[a]);
-    fluid_.c[a] = e.sound_speed(fluid_.rho[a]);
+    e.state(fluid_.rho[a], fluid_.p[a], fluid_.c[a]);
   }
 }
 
@@ -225,10 +224,10 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   riemann::visit(spec_.numerics.riemann, [&](const auto& solver) {
     if (spec_.numerics.wall_riemann == "pvrs")
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, riemann::Pvrs{}, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced);
+                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced, rate_scratch_);
     else
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, solver, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced);
+                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced, rate_scratch_);
   });
   const auto t2 = Clock::now();
   reduce_body_loads(t);

@@ -16,6 +16,7 @@
 #include "neighbors/cell_list.hpp"
 #include "particles/particles.hpp"
 #include "physics/free_surface.hpp"
+#include "physics/riemann_sph.hpp"
 #include "run/case_spec.hpp"
 
 namespace sph {
@@ -93,6 +94,7 @@ class Simulation {
   std::vector<RigidBody<D>> bodies_, bodies0_;
   std::vector<Vec<D>> body_force_, body_centres_;
   std::vector<Angular<D>> body_torque_;
+  physics::RateScratch rate_scratch_;  //!< V = m/rho and sqrt(rho) per particle and evaluation (riemann_sph.hpp)
   std::vector<eos::Tait> eos_;
   Real h_;
   kernels::Gaussian<D> W_;

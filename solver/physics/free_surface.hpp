@@ -75,11 +75,11 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
                          const kernels::Gaussian<D>& W, const FreeSurfaceParams& prm, SurfaceField<D>& out) {
   static_assert(D >= 2, "free-surface detection needs 2 or 3 dimensions");
   const Index N = f.n_local;
-  out.cls.assign(static_cast<std::size_t>(N), SurfaceClass::not_heavy);
-  out.grad_C.assign(static_cast<std::size_t>(N), Vec<D>::Zero());
-  out.normal.assign(static_cast<std::size_t>(N), Vec<D>::Zero());
-  out.div_r.assign(static_cast<std::size_t>(N), 0.0);
-  out.lambda_min.assign(static_cast<std::size_t>(N), 0.0);
+  out.cls.resize(static_cast<std::size_t>(N));  // every entry is set by the (parallel) sweep
+  out.grad_C.resize(static_cast<std::size_t>(N));
+  out.normal.resize(static_cast<std::size_t>(N));
+  out.div_r.resize(static_cast<std::size_t>(N));
+  out.lambda_min.resize(static_cast<std::size_t>(N));
   const Real h = W.h(), r2_max = W.support_radius2(), V_w = w.volume;
   const Real *m_f = f.m.data(), *rho_f = f.rho.data();
 #pragma omp parallel
@@ -87,16 +87,26 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
     PairBuffer<D> nb, wb;  // heavy-phase fluid neighbours, wall neighbours
 #pragma omp for schedule(static)
     for (Index a = 0; a < N; ++a) {
+      {
+        const std::size_t i = static_cast<std::size_t>(a);
+        out.cls[i] = SurfaceClass::not_heavy;
+        out.grad_C[i].setZero();
+        out.normal[i].setZero();
+        out.div_r[i] = 0.0;
+        out.lambda_min[i] = 0.0;
+      }
       if (f.phase[a] != 0) continue;
       const Vec<D> x_a = f.x[a];
       // grad C = sum V F r_ab;  M = -sum V F r_ab r_ab^T (symmetric): 3 + 6 accumulators
-      Real g0 = 0, g1 = 0, g2 = 0, m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
+      Real G0 = 0, G1 = 0, G2 = 0, M00 = 0, M01 = 0, M02 = 0, M11 = 0, M12 = 0, M22 = 0;
       auto sum = [&](const PairBuffer<D>& buf, auto&& volume) {
         const int n = buf.n;
         const Real* F = buf.F.data();
         const Real* rx = buf.r_ab[0].data();
         const Real* ry = D >= 2 ? buf.r_ab[D >= 2 ? 1 : 0].data() : rx;
         const Real* rz = D >= 3 ? buf.r_ab[D >= 3 ? 2 : 0].data() : rx;
+        // reduction variables of the lambda's own scope, added to the particle's sums after the loop
+        Real g0 = 0, g1 = 0, g2 = 0, m00 = 0, m01 = 0, m02 = 0, m11 = 0, m12 = 0, m22 = 0;
 #pragma omp simd reduction(+ : g0, g1, g2, m00, m01, m02, m11, m12, m22)
         for (int k = 0; k < n; ++k) {
           const Real VF = volume(k) * F[k];
@@ -114,6 +124,7 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
             m22 -= VF * rz[k] * rz[k];
           }
         }
+        G0 += g0, G1 += g1, G2 += g2, M00 += m00, M01 += m01, M02 += m02, M11 += m11, M12 += m12, M22 += m22;
       };
       nb.gather(fluid_cells, f.x, x_a, r2_max, GatherFilter{f.phase.data(), 0});
       nb.kernel(W, false);
@@ -126,7 +137,7 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
       }
       Vec<D> gC;
       Mat<D> Ms;
-      const Real gs[3] = {g0, g1, g2}, ms[3][3] = {{m00, m01, m02}, {m01, m11, m12}, {m02, m12, m22}};
+      const Real gs[3] = {G0, G1, G2}, ms[3][3] = {{M00, M01, M02}, {M01, M11, M12}, {M02, M12, M22}};
       for (int d = 0; d < D; ++d) {
         gC[d] = gs[d];
         for (int e = 0; e < D; ++e) Ms(d, e) = ms[d][e];

@@ -73,9 +73,8 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
       const Vec<D> u_a = f.u[a];
       const Real rho_a = f.rho[a], p_a = f.p[a], c_a = f.c[a], sqrt_rho_a = sr_f[a];
       Real s_rho = 0.0, s_u0 = 0.0, s_u1 = 0.0, s_u2 = 0.0;
-      // one pair (L = b, R = a): its continuity term (u* - u_R) F r V_b and p* F. The loops below add them
-      // to their own reduction variables: a lambda that added to captured sums made GCC sum the lanes in
-      // order, one after the other (a serial chain of scalar adds in the vector loop)
+      // one pair (L = b, R = a): its continuity term (u* - u_R) F r V_b and p* F; the loops below add them
+      // to the reduction variables of their own scope
       struct Terms {
         Real rho, pF;
       };

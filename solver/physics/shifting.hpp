@@ -37,6 +37,7 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
                      std::vector<Vec<D>>& shift, std::vector<Vec<D>>& shift_heavy, std::vector<Real>& div_scratch) {
   const Index N = f.n_local;
   Real u2_max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : u2_max)
   for (Index a = 0; a < N; ++a) u2_max = std::max(u2_max, f.u[a].squaredNorm());
   const Real U_max = std::sqrt(u2_max), h = W.h(), r2_max = W.support_radius2(), V_w = w.volume;
   auto scaled = [&](Index a, const Vec<D>& grad_C) {
@@ -46,18 +47,20 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
     if (n > prm.max_shift) d *= prm.max_shift / n;
     return d;
   };
-  shift.assign(static_cast<std::size_t>(N), Vec<D>::Zero());
+  shift.resize(static_cast<std::size_t>(N));
   // step 1: the heavy phase, from the detection's grad C (water + walls)
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {
     const std::size_t i = static_cast<std::size_t>(a);
     const SurfaceClass k = surface.cls[i];
+    shift[i].setZero();
     if (k == SurfaceClass::not_heavy || k == SurfaceClass::splash) continue;
     Vec<D> d = scaled(a, surface.grad_C[i]);
     if (k == SurfaceClass::surface || k == SurfaceClass::near_surface) d -= surface.normal[i].dot(d) * surface.normal[i];
     shift[i] = d;
   }
   Real moved = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : moved)
   for (Index a = 0; a < N; ++a) {
     f.x[a] += shift[static_cast<std::size_t>(a)];
     moved = std::max(moved, shift[static_cast<std::size_t>(a)].norm());
@@ -65,17 +68,18 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
   // step 2, one sweep: the light phases' shift (grad C over all fluid particles, water already shifted, and
   // walls) and, with mass_consistent, the water's div(delta r) (below)
   std::vector<Real>& div = div_scratch;
-  div.assign(static_cast<std::size_t>(N), 0.0);
+  div.resize(static_cast<std::size_t>(N));  // set for every particle by the sweep
   if (prm.mass_consistent) shift_heavy = shift;  // step 1's shifts (light phases: zero)
   const Real *m_f = f.m.data(), *rho_f = f.rho.data();
   const Real* d_h = shift_heavy.empty() ? nullptr : shift_heavy[0].data();  // packed: component d of b at [D b + d]
 #pragma omp parallel
   {
-    PairBuffer<D> nb;
+    PairBuffer<D> nb, wb;  // fluid, wall neighbours
 #pragma omp for schedule(static)
     for (Index a = 0; a < N; ++a) {
       const std::size_t i = static_cast<std::size_t>(a);
       const Vec<D> x_a = f.x[a];
+      div[i] = 0.0;
       if (f.phase[a] == 0) {
         shift[i].setZero();
         if (!prm.mass_consistent) continue;
@@ -100,45 +104,48 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
           div_a += (m_f[b] * inv_rho0) * nb.F[static_cast<std::size_t>(k)] * dd;
         }
         if (w.size() > 0) {
-          nb.gather(wall_cells, w.x, x_a, r2_max);
-          nb.kernel(W, false);
+          wb.gather(wall_cells, w.x, x_a, r2_max);
+          wb.kernel(W, false);
 #pragma omp simd reduction(+ : div_a)
-          for (int k = 0; k < nb.n; ++k) {
+          for (int k = 0; k < wb.n; ++k) {
             Real dd = 0.0;
-            for (int d = 0; d < D; ++d) dd += d_a[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
-            div_a -= V_w * nb.F[static_cast<std::size_t>(k)] * dd;
+            for (int d = 0; d < D; ++d) dd += d_a[d] * wb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+            div_a -= V_w * wb.F[static_cast<std::size_t>(k)] * dd;
           }
         }
         div[i] = div_a;
         continue;
       }
       // light phase: grad C over all fluid particles and the walls
-      Real g0 = 0.0, g1 = 0.0, g2 = 0.0;
-      auto add = [&](auto&& volume) {
-        const Real* F = nb.F.data();
+      Real G0 = 0.0, G1 = 0.0, G2 = 0.0;
+      auto add = [&](const PairBuffer<D>& buf, auto&& volume) {
+        const Real* F = buf.F.data();
+        Real g0 = 0.0, g1 = 0.0, g2 = 0.0;  // own accumulators (see free_surface.hpp)
 #pragma omp simd reduction(+ : g0, g1, g2)
-        for (int k = 0; k < nb.n; ++k) {
+        for (int k = 0; k < buf.n; ++k) {
           const Real VF = volume(k) * F[k];
-          g0 += VF * nb.r_ab[0][static_cast<std::size_t>(k)];
-          if constexpr (D >= 2) g1 += VF * nb.r_ab[D >= 2 ? 1 : 0][static_cast<std::size_t>(k)];
-          if constexpr (D >= 3) g2 += VF * nb.r_ab[D >= 3 ? 2 : 0][static_cast<std::size_t>(k)];
+          g0 += VF * buf.r_ab[0][static_cast<std::size_t>(k)];
+          if constexpr (D >= 2) g1 += VF * buf.r_ab[D >= 2 ? 1 : 0][static_cast<std::size_t>(k)];
+          if constexpr (D >= 3) g2 += VF * buf.r_ab[D >= 3 ? 2 : 0][static_cast<std::size_t>(k)];
         }
+        G0 += g0, G1 += g1, G2 += g2;
       };
       nb.gather(fluid_cells, f.x, x_a, r2_max);
       nb.kernel(W, false);
       const Index* bf = nb.b.data();
-      add([&](int k) { const std::size_t b = static_cast<std::size_t>(bf[k]); return m_f[b] / rho_f[b]; });
+      add(nb, [&](int k) { const std::size_t b = static_cast<std::size_t>(bf[k]); return m_f[b] / rho_f[b]; });
       if (w.size() > 0) {
-        nb.gather(wall_cells, w.x, x_a, r2_max);
-        nb.kernel(W, false);
-        add([&](int) { return V_w; });
+        wb.gather(wall_cells, w.x, x_a, r2_max);
+        wb.kernel(W, false);
+        add(wb, [&](int) { return V_w; });
       }
-      const Real gs[3] = {g0, g1, g2};
+      const Real gs[3] = {G0, G1, G2};
       Vec<D> gC;
       for (int d = 0; d < D; ++d) gC[d] = gs[d];
       shift[i] = scaled(a, gC);
     }
   }
+#pragma omp parallel for schedule(static) reduction(max : moved)
   for (Index a = 0; a < N; ++a) {
     f.x[a] += shift[static_cast<std::size_t>(a)];
     moved = std::max(moved, shift[static_cast<std::size_t>(a)].norm());

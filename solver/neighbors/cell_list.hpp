@@ -57,19 +57,23 @@ class CellList {
 
   //! Counting sort of the positions by cell; returns `order` (sorted k holds old order[k]).
   //! After the caller permutes its arrays with `order`, cell c holds particles [start(c), start(c+1)).
+  //! No per-particle key or per-cell fill array is kept (memory per particle, issue 8): the cell of a
+  //! particle is computed twice, and the scatter advances start_[c + 1] (counts shifted by one cell), which
+  //! ends as the start of cell c + 1.
   const std::vector<Index>& build(const std::vector<Vec<D>>& x) {
     const std::size_t N = x.size();
-    key_.resize(N);
     std::fill(start_.begin(), start_.end(), 0);
-    for (std::size_t i = 0; i < N; ++i) {
-      key_[i] = cell_of(x[i]);
-      ++start_[static_cast<std::size_t>(key_[i]) + 1];
+    for (std::size_t i = 0; i < N; ++i) ++start_[static_cast<std::size_t>(cell_of(x[i])) + 1];
+    // exclusive prefix sum shifted by one: start_[c + 1] = first slot of cell c
+    Index run = 0;
+    for (std::size_t c = 1; c < start_.size(); ++c) {
+      const Index count = start_[c];
+      start_[c] = run;
+      run += count;
     }
-    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
     order_.resize(N);
-    fill_ = start_;
-    for (std::size_t i = 0; i < N; ++i) order_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(key_[i])]++)] = static_cast<Index>(i);
-    return order_;
+    for (std::size_t i = 0; i < N; ++i) order_[static_cast<std::size_t>(start_[static_cast<std::size_t>(cell_of(x[i])) + 1]++)] = static_cast<Index>(i);
+    return order_;  // now start_[c] = first slot of cell c, start_[c + 1] = one past its last
   }
 
   //! Calls f(b) for every particle b of this list (positions of the last build) whose cell meets the
@@ -142,8 +146,7 @@ class CellList {
   Real inv_cell_;
   std::array<long, 3> n_{1, 1, 1};
   long ncell_total_ = 1;
-  std::vector<Index> start_, fill_, order_;
-  std::vector<long> key_;
+  std::vector<Index> start_, order_;
 };
 
 }  // namespace sph

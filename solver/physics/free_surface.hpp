@@ -48,8 +48,7 @@ struct SurfaceField {
   std::vector<Vec<D>> grad_C;  //!< grad C over heavy phase + walls [1/m]
   std::vector<Vec<D>> normal;  //!< outward unit normal of surface particles, and for near_surface ones
                                //!< that of the nearest surface particle (zero otherwise)
-  std::vector<Real> div_r;     //!< div r [-]
-  std::vector<Real> lambda_min;//!< smallest eigenvalue of M_a [-]
+  std::vector<Real> div_r;     //!< div r [-] (lambda_min(M) is not kept: memory per particle, issue 8)
   std::vector<Index> nearest;  //!< scratch of the near-surface pass (kept to avoid a per-step allocation)
   std::vector<Real> nearest_r2;
 };
@@ -79,7 +78,6 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
   out.grad_C.resize(static_cast<std::size_t>(N));
   out.normal.resize(static_cast<std::size_t>(N));
   out.div_r.resize(static_cast<std::size_t>(N));
-  out.lambda_min.resize(static_cast<std::size_t>(N));
   const Real h = W.h(), r2_max = W.support_radius2(), V_w = w.volume;
   const Real *m_f = f.m.data(), *rho_f = f.rho.data();
 #pragma omp parallel
@@ -93,7 +91,6 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
         out.grad_C[i].setZero();
         out.normal[i].setZero();
         out.div_r[i] = 0.0;
-        out.lambda_min[i] = 0.0;
       }
       if (f.phase[a] != 0) continue;
       const Vec<D> x_a = f.x[a];
@@ -144,15 +141,16 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
       }
       const std::size_t i = static_cast<std::size_t>(a);
       out.grad_C[i] = gC;
-      out.div_r[i] = Ms.trace();
+      const Real div_r = Ms.trace();
+      out.div_r[i] = div_r;
       Eigen::SelfAdjointEigenSolver<Mat<D>> eig;
       eig.computeDirect(Ms, Eigen::EigenvaluesOnly);
-      out.lambda_min[i] = eig.eigenvalues()[0];
-      if (out.div_r[i] >= prm.div_r_threshold && out.lambda_min[i] > prm.lambda_threshold) {
+      const Real lambda_min = eig.eigenvalues()[0];
+      if (div_r >= prm.div_r_threshold && lambda_min > prm.lambda_threshold) {
         out.cls[i] = SurfaceClass::interior;
         continue;
       }
-      if (out.lambda_min[i] <= prm.splash_lambda) {
+      if (lambda_min <= prm.splash_lambda) {
         out.cls[i] = SurfaceClass::splash;
         continue;
       }

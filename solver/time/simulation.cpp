@@ -149,30 +149,30 @@ void Simulation<D>::update_eos() {
 
 template <int D>
 void Simulation<D>::rebuild_neighbours() {
-  const auto& order = fluid_cells_.build(fluid_.x);
-  permute(fluid_.x, order, scratch_vec_);
-  permute(fluid_.u, order, scratch_vec_);
-  permute(fluid_.rho, order, scratch_real_);
-  permute(fluid_.p, order, scratch_real_);
-  permute(fluid_.c, order, scratch_real_);
-  permute(fluid_.m, order, scratch_real_);
+  const auto& order = fluid_cells_.build(fluid_.x);  // x0_, rho0_ are scratch here (simulation.hpp)
+  permute(fluid_.x, order, x0_);
+  permute(fluid_.u, order, x0_);
+  permute(fluid_.rho, order, rho0_);
+  permute(fluid_.p, order, rho0_);
+  permute(fluid_.c, order, rho0_);
+  permute(fluid_.m, order, rho0_);
   permute(fluid_.phase, order, scratch_int_);
   permute(fluid_.id, order, scratch_index_);
   if (!walls_sorted_ || walls_move_) {
     const auto& wo = wall_cells_.build(walls_.x);
-    permute(walls_.x0, wo, scratch_vec_);
-    permute(walls_.x, wo, scratch_vec_);
-    permute(walls_.u, wo, scratch_vec_);
-    permute(walls_.a, wo, scratch_vec_);
-    permute(walls_.p, wo, scratch_real_);
-    permute(walls_.kernel_sum, wo, scratch_real_);
+    permute(walls_.x0, wo, wall_scratch_vec_);
+    permute(walls_.x, wo, wall_scratch_vec_);
+    permute(walls_.u, wo, wall_scratch_vec_);
+    permute(walls_.a, wo, wall_scratch_vec_);
+    permute(walls_.p, wo, wall_scratch_real_);
+    permute(walls_.kernel_sum, wo, wall_scratch_real_);
     walls_.p_k.clear();
     walls_.rho_k.clear();  // recomputed per phase by the next dummy-pressure sweep
     walls_.c_k.clear();
-    permute(walls_.group, wo, scratch_int_);
-    permute(walls_.body, wo, scratch_int_);
-    permute(walls_.r0, wo, scratch_vec_);
-    permute(walls_.id, wo, scratch_index_);
+    permute(walls_.group, wo, wall_scratch_int_);
+    permute(walls_.body, wo, wall_scratch_int_);
+    permute(walls_.r0, wo, wall_scratch_vec_);
+    permute(walls_.id, wo, wall_scratch_index_);
     walls_sorted_ = true;
   }
 }
@@ -272,7 +272,7 @@ void Simulation<D>::step() {
   timers_.neighbours += seconds_since(t0);
 
   const Index N = fluid_.n_local;
-  compute_rates(t_, drho1_, du1_);  // F^n
+  compute_rates(t_, drho_, du_);  // F^n
   t0 = Clock::now();
   x0_ = fluid_.x;
   u0_ = fluid_.u;
@@ -284,19 +284,19 @@ void Simulation<D>::step() {
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {  // predictor: phi^{n+1/2} = phi^n + dt/2 F^n
     fluid_.x[a] = x0_[a] + half * u0_[a];
-    fluid_.u[a] = u0_[a] + half * du1_[a];
-    fluid_.rho[a] = rho0_[a] + half * drho1_[a];
+    fluid_.u[a] = u0_[a] + half * du_[a];
+    fluid_.rho[a] = rho0_[a] + half * drho_[a];
   }
   update_eos();
   timers_.update += seconds_since(t0);
 
-  compute_rates(t_ + half, drho2_, du2_);  // F^{n+1/2}
+  compute_rates(t_ + half, drho_, du_);  // F^{n+1/2} (over F^n, used up by the predictor)
   t0 = Clock::now();
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {  // corrector: phi^{n+1} = phi^n + dt F^{n+1/2}
     fluid_.x[a] = x0_[a] + dt_ * fluid_.u[a];
-    fluid_.u[a] = u0_[a] + dt_ * du2_[a];
-    fluid_.rho[a] = rho0_[a] + dt_ * drho2_[a];
+    fluid_.u[a] = u0_[a] + dt_ * du_[a];
+    fluid_.rho[a] = rho0_[a] + dt_ * drho_[a];
   }
   for (std::size_t k = 0; k < bodies_.size(); ++k) {  // corrector for the bodies: from phi^n with the rates at n + 1/2
     const RigidBody<D> rate = bodies_[k];
@@ -348,7 +348,7 @@ void Simulation<D>::apply_shifting() {
     const physics::ShiftingParams prm{spec_.shifting.coefficient, spec_.shifting.velocity == "local",
                                       spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent",
                                       spec_.phases[0].rho0};
-    last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, shift_, shift_all_, scratch_real_);
+    last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, x0_, u0_, rho0_);  // phi^n is dead: scratch
     if (prm.mass_consistent) update_eos();
   }
 }

@@ -104,14 +104,19 @@ class Simulation {
   bool walls_sorted_ = false;
   Real t_ = 0, dt_ = 0;
   long step_ = 0;
-  std::vector<Real> rho0_, drho1_, drho2_;
-  std::vector<Vec<D>> x0_, u0_, du1_, du2_;
+  // Memory per particle is a target (issue 8): x0_, u0_, rho0_ hold phi^n only from the copy after the first
+  // rate evaluation to the corrector; before (the reordering) and after (the shifting) they are the scratch
+  // of those passes. One set of rates serves both stages (F^n is dead once the predictor has used it).
+  std::vector<Real> rho0_, drho_;
+  std::vector<Vec<D>> x0_, u0_, du_;
   std::vector<Index> scratch_index_;
-  std::vector<Real> scratch_real_;
   std::vector<int> scratch_int_;
-  std::vector<Vec<D>> scratch_vec_;
+  // the walls' own (small) scratch: through a shared one, fluid-sized buffers moved into the wall arrays
+  std::vector<Vec<D>> wall_scratch_vec_;
+  std::vector<Real> wall_scratch_real_;
+  std::vector<int> wall_scratch_int_;
+  std::vector<Index> wall_scratch_index_;
   physics::SurfaceField<D> surface_;
-  std::vector<Vec<D>> shift_, shift_all_;
   Real last_shift_ = 0;
   StepTimers timers_;
 };

@@ -84,10 +84,9 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
         const riemann::FaceState R{rho_a, u_R, p_a, c_a};
         Real g_r = 0.0;
         for (int d = 0; d < D; ++d) g_r += g[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
-        // well-balanced u*: p_L - p_R less its hydrostatic part rho~ g . (r_b - r_a) (numerics.well_balanced)
-        const Real dp_hydro = -wb * (2.0 * L.rho * rho_a / (L.rho + rho_a)) * g_r;
+        // well-balanced u*: the solver removes rho~ g . (r_b - r_a) from p_L - p_R (numerics.well_balanced)
         const riemann::StarState st =
-            star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, dp_hydro), sqrt_rho_L, sqrt_rho_a);
+            star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, -wb * g_r), sqrt_rho_L, sqrt_rho_a);
         return Terms{(st.u_star - R.u) * F * r * V_b, st.p_star * F};
       };
       // u . e_ab of velocity u (packed, index j) along pair k

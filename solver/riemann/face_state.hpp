@@ -18,19 +18,20 @@ struct FaceState {
 };
 
 //! Pair geometry used by the dissipation limiter: smoothing length h, distance r = |r_a - r_b| [m] and
-//! inv_r = 1/r [1/m] (the pair loop has both); dp_hydro: the hydrostatic part of p_L - p_R [Pa], removed
-//! from the u* of the pressure-based solvers (numerics.well_balanced; 0: the paper's Eq. 4).
+//! inv_r = 1/r [1/m] (the pair loop has both); g_dr = g . (r_b - r_a) [m^2/s^2] of the well-balanced u*
+//! (numerics.well_balanced; 0: the paper's Eq. 4): the pressure-based solvers remove the hydrostatic part
+//! rho~ g_dr of p_L - p_R (rho~ = 2 rho_L rho_R / (rho_L + rho_R), which pvrs_limited forms anyway).
 struct PairGeometry {
   Real h;
   Real r;
   Real inv_r;
-  Real dp_hydro;
-  PairGeometry(Real h_, Real r_, Real dp_hydro_ = 0) : h(h_), r(r_), inv_r(1.0 / r_), dp_hydro(dp_hydro_) {}
+  Real g_dr;
+  PairGeometry(Real h_, Real r_, Real g_dr_ = 0) : h(h_), r(r_), inv_r(1.0 / r_), g_dr(g_dr_) {}
   //! With 1/r already at hand (the pair loop): no division.
-  static PairGeometry with_inv_r(Real h_, Real r_, Real inv_r_, Real dp_hydro_) { return {h_, r_, inv_r_, dp_hydro_, 0}; }
+  static PairGeometry with_inv_r(Real h_, Real r_, Real inv_r_, Real g_dr_) { return {h_, r_, inv_r_, g_dr_, 0}; }
 
  private:
-  PairGeometry(Real h_, Real r_, Real inv_r_, Real dp_hydro_, int) : h(h_), r(r_), inv_r(inv_r_), dp_hydro(dp_hydro_) {}
+  PairGeometry(Real h_, Real r_, Real inv_r_, Real g_dr_, int) : h(h_), r(r_), inv_r(inv_r_), g_dr(g_dr_) {}
 };
 
 //! Star (interface) values: normal velocity u* [m/s] and pressure p* [Pa].

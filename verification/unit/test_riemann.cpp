@@ -169,6 +169,27 @@ BOOST_AUTO_TEST_CASE(fast_form_equals_literal_eq5) {
                           "algebraic identity phi Z_L Z_R/(Z_L+Z_R) = phi D/2 (pvrs_limited.hpp); only round-off remains"));
 }
 
+BOOST_AUTO_TEST_CASE(well_balanced_pair_at_rest) {
+  // Two water particles at rest 1 mm apart vertically, pressures differing by exactly the hydrostatic
+  // rho~ g dz (rho~ the pair's harmonic-mean density): the well-balanced u* (g_dr = g . (r_b - r_a)) is 0
+  // to round-off in both pressure-based solvers, and pvrs_limited's solve() with the square roots given
+  // equals its operator().
+  const double g = 9.81, dz = 1e-3;
+  FaceState L = state(kWater, 1000.1, 0.0), R = state(kWater, 1000.0, 0.0);
+  const double rho_t = 2.0 * L.rho * R.rho / (L.rho + R.rho);
+  L.p = R.p + rho_t * g * dz;  // b below a: p_b - p_a = rho~ g dz, g . (r_b - r_a) = g dz (g pointing down)
+  const PairGeometry geo{1.2e-3, dz, g * dz};
+  const double scale = (L.p - R.p) / (L.rho * L.c + R.rho * R.c);  // the u* of the unbalanced Eq. 4
+  const double u_pvrs = Pvrs{}(L, R, geo).u_star, u_lim = PvrsLimited{0.03}(L, R, geo).u_star;
+  SPH_CHECK(log().at_most("pvrs well-balanced u* at rest", std::fabs(u_pvrs) / scale, 1e-9,
+                          "p_L - p_R is all hydrostatic: the balanced u* vanishes (relative to the Eq. 4 value)"));
+  SPH_CHECK(log().at_most("pvrs_limited well-balanced u* at rest", std::fabs(u_lim) / scale, 1e-9,
+                          "as for pvrs: the limited solver removes the same rho~ g_dr"));
+  const StarState a = PvrsLimited{0.03}(L, R, geo), b = PvrsLimited{0.03}.solve(L, R, geo, std::sqrt(L.rho), std::sqrt(R.rho));
+  SPH_CHECK(log().at_most("pvrs_limited solve() = operator()", std::fabs(a.p_star - b.p_star) + std::fabs(a.u_star - b.u_star), 0.0,
+                          "the same arithmetic with the square roots passed in (the rate sweep keeps them per particle)"));
+}
+
 BOOST_AUTO_TEST_CASE(registry_names) {
   SPH_CHECK(log().holds("pvrs_limited parses", parse_kind("pvrs_limited", "numerics.riemann") == Kind::pvrs_limited,
                         "named option"));

@@ -30,11 +30,6 @@ struct GatherFilter {
   bool keeps(Index j) const { return phase == nullptr || (phase[j] == want && j < limit); }
 };
 
-//! Particles per chunk of a sweep's dynamic schedule (`schedule(dynamic, kSweepChunk)`): each particle's sums
-//! are its own, so the schedule does not change a result; dynamic chunks even out the sweeps' uneven work
-//! (particles near walls and the free surface do more), and consecutive particles share the candidate block.
-constexpr int kSweepChunk = 256;
-
 template <int D>
 struct PairBuffer {
   int n = 0;                             //!< neighbours collected

@@ -50,7 +50,7 @@ struct SurfaceField {
                                //!< that of the nearest surface particle (zero otherwise)
   std::vector<Real> div_r;     //!< div r [-] (lambda_min(M) is not kept: memory per particle, issue 8)
   std::vector<Index> nearest;  //!< scratch of the near-surface pass (kept to avoid a per-step allocation)
-  std::vector<Real> nearest_r2;
+  std::vector<Real> nearest_r2;  //!< scratch too: first the volumes m/rho of the sweep, then the near-surface distances
 };
 
 namespace detail {
@@ -79,7 +79,17 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
   out.normal.resize(static_cast<std::size_t>(N));
   out.div_r.resize(static_cast<std::size_t>(N));
   const Real h = W.h(), r2_max = W.support_radius2(), V_w = w.volume;
-  const Real *m_f = f.m.data(), *rho_f = f.rho.data();
+  // V = m/rho once per particle (bit-identical to forming it per pair), in the near-surface pass's scratch
+  std::vector<Real>& V = out.nearest_r2;
+  V.resize(f.x.size());
+  {
+    const Real *m_f = f.m.data(), *rho_f = f.rho.data();
+    Real* v = V.data();
+    const Index n_all = static_cast<Index>(f.x.size());
+#pragma omp parallel for schedule(static)
+    for (Index b = 0; b < n_all; ++b) v[b] = m_f[b] / rho_f[b];
+  }
+  const Real* V_f = V.data();
 #pragma omp parallel
   {
     PairBuffer<D> nb, wb;  // heavy-phase fluid neighbours, wall neighbours
@@ -126,7 +136,7 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
       nb.gather(fluid_cells, f.x, x_a, r2_max, GatherFilter{f.phase.data(), 0});
       nb.kernel(W, false);
       const Index* bf = nb.b.data();
-      sum(nb, [&](int k) { const std::size_t b = static_cast<std::size_t>(bf[k]); return m_f[b] / rho_f[b]; });
+      sum(nb, [&](int k) { return V_f[static_cast<std::size_t>(bf[k])]; });
       if (w.size() > 0) {
         wb.gather(wall_cells, w.x, x_a, r2_max);
         wb.kernel(W, false);

@@ -6,6 +6,8 @@
 //! updated, by the sweeps.
 #pragma once
 
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "core/types.hpp"
@@ -103,6 +105,21 @@ void permute(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>&
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < n; ++k) scratch[static_cast<std::size_t>(k)] = v[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
   v.swap(scratch);
+}
+
+//! The same through a scratch of another trivially copyable type at least as wide, copied back instead
+//! of swapped: a buffer that is dead at that point serves any field (memory per particle, issue 8).
+template <class T, class S>
+void permute_through(std::vector<T>& v, const std::vector<Index>& order, std::vector<S>& scratch) {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_copyable_v<S> && sizeof(T) <= sizeof(S),
+                "permute_through needs trivially copyable fields and a scratch element at least as wide");
+  scratch.resize(v.size());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k)
+    std::memcpy(&scratch[static_cast<std::size_t>(k)], &v[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])], sizeof(T));
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) std::memcpy(&v[static_cast<std::size_t>(k)], &scratch[static_cast<std::size_t>(k)], sizeof(T));
 }
 
 }  // namespace sph

@@ -49,8 +49,6 @@ struct SurfaceField {
   std::vector<Vec<D>> normal;  //!< outward unit normal of surface particles, and for near_surface ones
                                //!< that of the nearest surface particle (zero otherwise)
   std::vector<Real> div_r;     //!< div r [-] (lambda_min(M) is not kept: memory per particle, issue 8)
-  std::vector<Index> nearest;  //!< scratch of the near-surface pass (kept to avoid a per-step allocation)
-  std::vector<Real> nearest_r2;  //!< scratch too: first the volumes m/rho of the sweep, then the near-surface distances
 };
 
 namespace detail {
@@ -71,7 +69,8 @@ bool hides(const Vec<D>& r_ba, const Vec<D>& n, Real h) {
 //! Classifies the heavy-phase (phase 0) particles of `f` (sorted by `fluid_cells`).
 template <int D>
 void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells, const CellList<D>& wall_cells,
-                         const kernels::Gaussian<D>& W, const FreeSurfaceParams& prm, SurfaceField<D>& out) {
+                         const kernels::Gaussian<D>& W, const FreeSurfaceParams& prm, SurfaceField<D>& out,
+                         std::vector<Real>& scratch) {
   static_assert(D >= 2, "free-surface detection needs 2 or 3 dimensions");
   const Index N = f.n_local;
   out.cls.resize(static_cast<std::size_t>(N));  // every entry is set by the (parallel) sweep
@@ -79,8 +78,9 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
   out.normal.resize(static_cast<std::size_t>(N));
   out.div_r.resize(static_cast<std::size_t>(N));
   const Real h = W.h(), r2_max = W.support_radius2(), V_w = w.volume;
-  // V = m/rho once per particle (bit-identical to forming it per pair), in the near-surface pass's scratch
-  std::vector<Real>& V = out.nearest_r2;
+  // V = m/rho once per particle (bit-identical to forming it per pair); `scratch` (the caller's, e.g. a
+  // buffer of the rate sweep: memory per particle, issue 8) holds it, then the near-surface distances
+  std::vector<Real>& V = scratch;
   V.resize(f.x.size());
   {
     const Real *m_f = f.m.data(), *rho_f = f.rho.data();
@@ -182,24 +182,23 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
   // into the fluid, and an unprojected shift would push them out through the surface (it inflates the
   // water: shifting_disorder). They take the normal of the nearest surface particle [U].
   const Real r2_v = prm.vicinity_radius * prm.vicinity_radius;
-  std::vector<Index>& nearest = out.nearest;
-  std::vector<Real>& best = out.nearest_r2;
-  nearest.assign(static_cast<std::size_t>(N), -1);
+  // Per interior particle the squared distance to the nearest surface particle found so far (below r2_v:
+  // near_surface); its normal is copied as it improves (a surface particle's normal is final here, an
+  // interior particle's unused), so no index array is kept. The classes change only after the scan.
+  std::vector<Real>& best = scratch;
   best.assign(static_cast<std::size_t>(N), r2_v);
   for (Index s = 0; s < N; ++s) {  // serial over the (few) surface particles, scattering to their neighbours
     if (out.cls[static_cast<std::size_t>(s)] != SurfaceClass::surface) continue;
     fluid_cells.visit(f.x[s], [&](Index b) {
-      if (b >= N || out.cls[static_cast<std::size_t>(b)] != SurfaceClass::interior) return;
+      const std::size_t j = static_cast<std::size_t>(b);
+      if (b >= N || out.cls[j] != SurfaceClass::interior) return;
       const Real r2 = (f.x[b] - f.x[s]).squaredNorm();
-      if (r2 < best[static_cast<std::size_t>(b)]) best[static_cast<std::size_t>(b)] = r2, nearest[static_cast<std::size_t>(b)] = s;
+      if (r2 < best[j]) best[j] = r2, out.normal[j] = out.normal[static_cast<std::size_t>(s)];
     });
   }
-  for (Index a = 0; a < N; ++a) {
-    const Index b = nearest[static_cast<std::size_t>(a)];
-    if (b < 0) continue;
-    out.cls[static_cast<std::size_t>(a)] = SurfaceClass::near_surface;
-    out.normal[static_cast<std::size_t>(a)] = out.normal[static_cast<std::size_t>(b)];
-  }
+#pragma omp parallel for schedule(static)
+  for (Index a = 0; a < N; ++a)
+    if (best[static_cast<std::size_t>(a)] < r2_v) out.cls[static_cast<std::size_t>(a)] = SurfaceClass::near_surface;
 }
 
 }  // namespace sph::physics

@@ -48,15 +48,17 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
     return d;
   };
   shift.resize(static_cast<std::size_t>(N));
-  // step 1: the heavy phase, from the detection's grad C (water + walls)
+  // step 1: the heavy phase, from the detection's grad C (water + walls); `shift` may be surface.grad_C
+  // itself (the simulation turns grad C into the shifts in place): each i reads grad_C[i] before it writes shift[i]
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {
     const std::size_t i = static_cast<std::size_t>(a);
     const SurfaceClass k = surface.cls[i];
-    shift[i].setZero();
-    if (k == SurfaceClass::not_heavy || k == SurfaceClass::splash) continue;
-    Vec<D> d = scaled(a, surface.grad_C[i]);
-    if (k == SurfaceClass::surface || k == SurfaceClass::near_surface) d -= surface.normal[i].dot(d) * surface.normal[i];
+    Vec<D> d = Vec<D>::Zero();
+    if (k != SurfaceClass::not_heavy && k != SurfaceClass::splash) {
+      d = scaled(a, surface.grad_C[i]);
+      if (k == SurfaceClass::surface || k == SurfaceClass::near_surface) d -= surface.normal[i].dot(d) * surface.normal[i];
+    }
     shift[i] = d;
   }
   Real moved = 0.0;

@@ -149,15 +149,15 @@ void Simulation<D>::update_eos() {
 
 template <int D>
 void Simulation<D>::rebuild_neighbours() {
-  const auto& order = fluid_cells_.build(fluid_.x);  // x0_, rho0_ are scratch here (simulation.hpp)
+  const auto& order = fluid_cells_.build(fluid_.x);  // x0_, rho0_, rate_scratch_.V are scratch here (simulation.hpp)
   permute(fluid_.x, order, x0_);
   permute(fluid_.u, order, x0_);
   permute(fluid_.rho, order, rho0_);
   permute(fluid_.p, order, rho0_);
   permute(fluid_.c, order, rho0_);
   permute(fluid_.m, order, rho0_);
-  permute(fluid_.phase, order, scratch_int_);
-  permute(fluid_.id, order, scratch_index_);
+  permute_through(fluid_.phase, order, rate_scratch_.V);  // dead here: the next rate sweep rebuilds it
+  permute_through(fluid_.id, order, rate_scratch_.V);
   if (!walls_sorted_ || walls_move_) {
     const auto& wo = wall_cells_.build(walls_.x);
     permute(walls_.x0, wo, wall_scratch_vec_);
@@ -328,7 +328,9 @@ void Simulation<D>::step() {
 template <int D>
 void Simulation<D>::detect_surface() {
   rebuild_neighbours();  // a stable re-sort: the identity when called between steps, needed before the first
+  surface_.grad_C.swap(x0_);  // grad C in phi^n's dead buffer (see apply_shifting); not kept afterwards
   classify_surface();
+  surface_.grad_C.swap(x0_);
 }
 
 template <int D>
@@ -336,7 +338,7 @@ void Simulation<D>::classify_surface() {
   if constexpr (D >= 2) {
     const physics::FreeSurfaceParams prm{spec_.free_surface.div_r_threshold, spec_.free_surface.lambda_threshold,
                                          spec_.free_surface.splash_lambda, spec_.free_surface.vicinity_over_h * h_};
-    physics::detect_free_surface(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, surface_);
+    physics::detect_free_surface(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, surface_, rate_scratch_.V);  // V: rebuilt by the next rate sweep
   }
 }
 
@@ -344,11 +346,15 @@ template <int D>
 void Simulation<D>::apply_shifting() {
   // The cell lists of this step are still valid: particles moved less than the cells' skin (simulation.hpp).
   if constexpr (D >= 2) {
+    // Memory per particle (issue 8): phi^n is dead after the corrector, so grad C is computed in x0_'s
+    // buffer, turned into the shifts in place by step 1, and handed back to x0_; u0_, rho0_ are the other scratch.
+    surface_.grad_C.swap(x0_);
     classify_surface();
     const physics::ShiftingParams prm{spec_.shifting.coefficient, spec_.shifting.velocity == "local",
                                       spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent",
                                       spec_.phases[0].rho0};
-    last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, x0_, u0_, rho0_);  // phi^n is dead: scratch
+    last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, surface_.grad_C, u0_, rho0_);
+    surface_.grad_C.swap(x0_);
     if (prm.mass_consistent) update_eos();
   }
 }

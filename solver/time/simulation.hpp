@@ -63,9 +63,9 @@ class Simulation {
   const CellList<D>& fluid_cells() const { return fluid_cells_; }
   const run::CaseSpec& spec() const { return spec_; }
   const StepTimers& timers() const { return timers_; }
-  //! The free-surface classes of the last shifting pass (empty when shifting is off), in the current
-  //! particle order; detect_surface() re-sorts the particles by cell and recomputes them for the current
-  //! positions.
+  //! The free-surface classes and normals of the last shifting pass (empty when shifting is off), in the
+  //! current particle order (grad_C is not kept: its buffer is the shifting's scratch); detect_surface()
+  //! re-sorts the particles by cell and recomputes them for the current positions.
   const physics::SurfaceField<D>& surface() const { return surface_; }
   void detect_surface();
   //! Largest shift |delta r| of the last step [m] (0 when shifting is off).
@@ -109,8 +109,6 @@ class Simulation {
   // of those passes. One set of rates serves both stages (F^n is dead once the predictor has used it).
   std::vector<Real> rho0_, drho_;
   std::vector<Vec<D>> x0_, u0_, du_;
-  std::vector<Index> scratch_index_;
-  std::vector<int> scratch_int_;
   // the walls' own (small) scratch: through a shared one, fluid-sized buffers moved into the wall arrays
   std::vector<Vec<D>> wall_scratch_vec_;
   std::vector<Real> wall_scratch_real_;

@@ -139,7 +139,8 @@ Score classify(Shape<D>& s, const sph::physics::FreeSurfaceParams& prm, const fs
     wc.build(s.walls.x);
   }
   sph::physics::SurfaceField<D> out;
-  sph::physics::detect_free_surface(s.fluid, s.walls, fc, wc, W, prm, out);
+  std::vector<Real> scratch;
+  sph::physics::detect_free_surface(s.fluid, s.walls, fc, wc, W, prm, out, scratch);
   Score sc;
   std::ofstream o(dump);
   o << "# slamsph free_surface " << s.name << ", git " << sph::kGitSha << "\n# x[m] y[m]" << (D == 3 ? " z[m]" : "")

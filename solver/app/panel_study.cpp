@@ -128,7 +128,9 @@ std::vector<std::string> PanelStudy::overrides(const PanelPoint& p) const {
   return ov;
 }
 
-fs::path PanelStudy::run_dir(const std::string& out, const PanelPoint& p) const { return fs::path(out) / p.name; }
+//! One folder per point and tier (OUT/U5.5_d4_paper): a TIER=paper sweep, hours long and resumable, must not
+//! overwrite the default tier's runs in the same OUT (make validate keeps both).
+fs::path PanelStudy::run_dir(const std::string& out, const PanelPoint& p) const { return fs::path(out) / (p.name + "_" + tier); }
 
 void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, const StudyCli& cli) {
   const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));

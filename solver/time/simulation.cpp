@@ -268,6 +268,7 @@ void Simulation<D>::step() {
     throw RunError(o.str());
   }
   auto t0 = Clock::now();
+  return_x0();  // lent to surface().grad_C by detect_surface()
   rebuild_neighbours();
   timers_.neighbours += seconds_since(t0);
 
@@ -325,12 +326,23 @@ void Simulation<D>::step() {
   }
 }
 
+// Memory per particle (issue 8): grad C borrows phi^n's buffer x0_, dead from the corrector to the next
+// step's copy (the shifting turns it into the shifts in place); a step takes it back before it reorders.
+template <int D>
+void Simulation<D>::borrow_x0_for_grad_C() {
+  if (surface_.grad_C.empty()) surface_.grad_C.swap(x0_);
+}
+template <int D>
+void Simulation<D>::return_x0() {
+  if (x0_.empty()) x0_.swap(surface_.grad_C);
+}
+
 template <int D>
 void Simulation<D>::detect_surface() {
+  return_x0();           // the reordering's scratch
   rebuild_neighbours();  // a stable re-sort: the identity when called between steps, needed before the first
-  surface_.grad_C.swap(x0_);  // grad C in phi^n's dead buffer (see apply_shifting); not kept afterwards
+  borrow_x0_for_grad_C();  // surface().grad_C stays valid until the next step
   classify_surface();
-  surface_.grad_C.swap(x0_);
 }
 
 template <int D>
@@ -346,15 +358,15 @@ template <int D>
 void Simulation<D>::apply_shifting() {
   // The cell lists of this step are still valid: particles moved less than the cells' skin (simulation.hpp).
   if constexpr (D >= 2) {
-    // Memory per particle (issue 8): phi^n is dead after the corrector, so grad C is computed in x0_'s
-    // buffer, turned into the shifts in place by step 1, and handed back to x0_; u0_, rho0_ are the other scratch.
-    surface_.grad_C.swap(x0_);
+    // phi^n is dead after the corrector: grad C is computed in x0_'s buffer, turned into the shifts in place
+    // by step 1, and handed back to x0_; u0_, rho0_ are the other scratch (memory per particle, issue 8)
+    borrow_x0_for_grad_C();
     classify_surface();
     const physics::ShiftingParams prm{spec_.shifting.coefficient, spec_.shifting.velocity == "local",
                                       spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent",
                                       spec_.phases[0].rho0};
     last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, surface_.grad_C, u0_, rho0_);
-    surface_.grad_C.swap(x0_);
+    return_x0();
     if (prm.mass_consistent) update_eos();
   }
 }

@@ -64,8 +64,8 @@ class Simulation {
   const run::CaseSpec& spec() const { return spec_; }
   const StepTimers& timers() const { return timers_; }
   //! The free-surface classes and normals of the last shifting pass (empty when shifting is off), in the
-  //! current particle order (grad_C is not kept: its buffer is the shifting's scratch); detect_surface()
-  //! re-sorts the particles by cell and recomputes them for the current positions.
+  //! current particle order; detect_surface() re-sorts the particles by cell and recomputes them for the
+  //! current positions, grad_C included (after a step grad_C is empty: its buffer is the shifting's scratch).
   const physics::SurfaceField<D>& surface() const { return surface_; }
   void detect_surface();
   //! Largest shift |delta r| of the last step [m] (0 when shifting is off).
@@ -85,6 +85,8 @@ class Simulation {
   //! "" or a message naming the first body dummy closer than dx/2 to a dummy of a wall or another body.
   std::string body_wall_overlap() const;
   void apply_shifting();
+  void borrow_x0_for_grad_C();
+  void return_x0();
   void classify_surface();
 
   run::CaseSpec spec_;

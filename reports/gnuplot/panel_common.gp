@@ -21,9 +21,9 @@ set ylabel "mean air pressure between the dents [kPa]"
 plot for [k=1:words(pts)] dir.'/bubble_'.word(pts, k).'.dat' u ($1*1e3):($3/1e3) w lp ls k t word(pts, k) noenhanced
 # field pictures of the base point (particles coloured by pressure; dummies grey)
 unset title
-lc_x = real(system("awk -F, '$1==\"left_corner\" {print $2}' ".dir."/".base."/points.csv"))
-rc_x = real(system("awk -F, '$1==\"right_corner\" {print $2}' ".dir."/".base."/points.csv"))
-pv_y = real(system("awk -F, '$1==\"pivot\" {print $3}' ".dir."/".base."/points.csv"))
+lc_x = real(system("awk -F, '$1==\"left_corner\" {print $2}' ".dir."/points_base.csv"))
+rc_x = real(system("awk -F, '$1==\"right_corner\" {print $2}' ".dir."/points_base.csv"))
+pv_y = real(system("awk -F, '$1==\"pivot\" {print $3}' ".dir."/points_base.csv"))
 set terminal pdfcairo enhanced color font "Helvetica,9" size 6.5in,2.6in linewidth 1.5
 set palette defined (0 "#313695", 0.25 "#74add1", 0.5 "#ffffbf", 0.75 "#f46d43", 1 "#a50026")
 set size ratio -1

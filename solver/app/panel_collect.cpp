@@ -176,8 +176,12 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
           if (std::isnan(r.p_bubble_max) || pm > r.p_bubble_max) r.p_bubble_max = pm;
         }
       }
-      // field pictures of the base point at the paper's instants (nearest snapshot)
+      // field pictures of the base point at the paper's instants (nearest snapshot); its named points
+      // beside them (points_base.csv: the figures' script need not know the run folder of the tier)
       if (p.name == s.base_point) {
+        std::error_code ec;
+        fs::copy_file(dir / "points.csv", fs::path(out) / "points_base.csv", fs::copy_options::overwrite_existing, ec);
+        if (ec) throw InputError("panel-study --collect: cannot copy " + (dir / "points.csv").string() + ": " + ec.message());
         const auto files = validate::snapshot_files(dir.string());
         for (std::size_t k = 0; k < s.field_times.size() && !files.empty(); ++k) {
           std::size_t best = 0;

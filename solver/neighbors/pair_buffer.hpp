@@ -42,7 +42,7 @@ struct PairBuffer {
 
   //! Collects the particles j of `cells` (positions x) with 0 < |x_a - x_j|^2 < r2_max that `only` keeps.
   //! In 2D through the candidate block of x_a's cell (kept while the next particles stay in that cell:
-  //! the positions must not change while the buffer lives; forget() after moving them).
+  //! the positions must not change while the buffer lives, so every sweep makes its own buffers).
   void gather(const CellList<D>& cells, const std::vector<Vec<D>>& x, const Vec<D>& x_a, Real r2_max,
               const GatherFilter& only = {}) {
     n = 0;
@@ -78,11 +78,6 @@ struct PairBuffer {
       rr[k] = std::sqrt(q[k]);
       ir[k] = 1.0 / rr[k];
     }
-  }
-
-  //! Drops the cached candidate blocks (after the positions they were copied from have changed).
-  void forget() {
-    for (auto& bl : blocks_) bl.cells = nullptr;
   }
 
   Vec<D> rvec(int k) const {

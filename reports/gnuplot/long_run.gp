@@ -6,8 +6,10 @@ set xlabel "t [s]"
 set ylabel "(E - E_0) / (M g H / 2) [-]"
 set key top left
 plot dir.'/history_paper.dat' u 2:3 w l ls 2 t 'paper scheme (stops at 7 s)', \
-     dir.'/history_well_balanced.dat' u 2:3 w l ls 1 t 'numerics.well\_balanced = true'
+     dir.'/history_well_balanced.dat' u 2:3 w l ls 1 t 'u\_star\_dp = "hydrostatic" (default)', \
+     dir.'/history_renormalised.dat' u 2:3 w l ls 3 t 'u\_star\_dp = "renormalised"'
 set ylabel "p_{bottom} / p_{bottom}(0.3 s) [-]"
 plot dir.'/history_paper.dat' u 2:4 w l ls 2 t 'paper scheme', \
-     dir.'/history_well_balanced.dat' u 2:4 w l ls 1 t 'well-balanced u*'
+     dir.'/history_well_balanced.dat' u 2:4 w l ls 1 t 'hydrostatic', \
+     dir.'/history_renormalised.dat' u 2:4 w l ls 3 t 'renormalised'
 unset multiplot

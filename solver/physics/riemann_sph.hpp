@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "bodies/rigid_body.hpp"
@@ -30,14 +31,17 @@ struct RateScratch {
   std::vector<Real> V, sqrt_rho, sqrt_rho_w;
 };
 
-//! `solver` serves fluid-fluid pairs, `wall_solver` fluid-wall pairs (numerics.wall_riemann).
+//! `solver` serves fluid-fluid pairs, `wall_solver` fluid-wall pairs (numerics.wall_riemann). numerics.u_star_dp:
+//! `well_balanced` removes rho~ g . (r_b - r_a) from p_L - p_R in u* ("hydrostatic"); `grad_p` (the renormalised
+//! gradient of every fluid particle, pressure_gradient.hpp, or nullptr) removes (grad_p_a + grad_p_b)/2 . (r_b - r_a)
+//! in fluid pairs and grad_p_a . (r_b - r_a) in wall pairs ("renormalised": the dummies have no gradient).
 template <int D, class Solver, class WallSolver>
 void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells,
                        const CellList<D>& wall_cells, const std::vector<eos::Tait>& eos,
                        const kernels::Gaussian<D>& W, const Solver& solver, const WallSolver& wall_solver, const Vec<D>& g,
                        std::vector<Real>& drho, std::vector<Vec<D>>& du, const std::vector<Vec<D>>& body_centres,
                        std::vector<Vec<D>>& body_force, std::vector<Angular<D>>& body_torque, bool well_balanced,
-                       RateScratch& scratch) {
+                       const Vec<D>* grad_p, RateScratch& scratch) {
   const std::size_t n_bodies = body_centres.size();
   const Real h = W.h();
   const Real r2_max = W.support_radius2();
@@ -72,21 +76,23 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
       const Vec<D> x_a = f.x[a];
       const Vec<D> u_a = f.u[a];
       const Real rho_a = f.rho[a], p_a = f.p[a], c_a = f.c[a], sqrt_rho_a = sr_f[a];
+      const Vec<D> gp_a = grad_p != nullptr ? grad_p[a] : Vec<D>::Zero();
       Real s_rho = 0.0, s_u0 = 0.0, s_u1 = 0.0, s_u2 = 0.0;
       // one pair (L = b, R = a): its continuity term (u* - u_R) F r V_b and p* F; the loops below add them
       // to the reduction variables of their own scope
       struct Terms {
         Real rho, pF;
       };
-      auto pair = [&](const auto& pair_solver, int k, const riemann::FaceState& L, Real sqrt_rho_L, Real u_R, Real V_b) {
+      auto pair = [&](const auto& pair_solver, int k, const riemann::FaceState& L, Real sqrt_rho_L, Real u_R, Real V_b,
+                      Real dp_lin) {
         const std::size_t kk = static_cast<std::size_t>(k);
         const Real r = nb.r[kk], F = nb.F[kk], inv_r = nb.inv_r[kk];
         const riemann::FaceState R{rho_a, u_R, p_a, c_a};
         Real g_r = 0.0;
         for (int d = 0; d < D; ++d) g_r += g[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
-        // well-balanced u*: the solver removes rho~ g . (r_b - r_a) from p_L - p_R (numerics.well_balanced)
+        // well-balanced u*: the solver removes rho~ g . (r_b - r_a) from p_L - p_R (numerics.u_star_dp = "hydrostatic")
         const riemann::StarState st =
-            star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, -wb * g_r), sqrt_rho_L, sqrt_rho_a);
+            star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, -wb * g_r, dp_lin), sqrt_rho_L, sqrt_rho_a);
         return Terms{(st.u_star - R.u) * F * r * V_b, st.p_star * F};
       };
       // u . e_ab of velocity u (packed, index j) along pair k
@@ -105,16 +111,35 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
       const int n_f = nb.n;
       const Index* bf = nb.b.data();
       const Real *rx = nb.r_ab[0].data(), *ry = nb.r_ab[D >= 2 ? 1 : 0].data(), *rz = nb.r_ab[D >= 3 ? 2 : 0].data();
-#pragma omp simd reduction(+ : s_rho, s_u0, s_u1, s_u2)
-      for (int k = 0; k < n_f; ++k) {
-        const std::size_t b = static_cast<std::size_t>(bf[k]);
-        const Real V_b = V_f[b];
-        const Terms t = pair(solver, k, riemann::FaceState{rho_f[b], normal_speed(u_f, b, k), p_f[b], c_f[b]}, sr_f[b], own_speed(k), V_b);
-        s_rho += t.rho;
-        s_u0 += t.pF * V_b * rx[k];
-        if constexpr (D >= 2) s_u1 += t.pF * V_b * ry[k];
-        if constexpr (D >= 3) s_u2 += t.pF * V_b * rz[k];
-      }
+      // the fluid pairs; `renormalised` is a compile-time choice (no per-pair test of the option)
+      auto fluid_pairs = [&](auto renormalised) {
+        Real f_rho = 0.0, f_u0 = 0.0, f_u1 = 0.0, f_u2 = 0.0;
+#pragma omp simd reduction(+ : f_rho, f_u0, f_u1, f_u2)
+        for (int k = 0; k < n_f; ++k) {
+          const std::size_t b = static_cast<std::size_t>(bf[k]);
+          const Real V_b = V_f[b];
+          Real dp_lin = 0.0;  // (grad_p_a + grad_p_b)/2 . (r_b - r_a) = -(...)/2 . r_ab
+          if constexpr (decltype(renormalised)::value) {
+            const Real* gp_b = grad_p[b].data();
+            for (int d = 0; d < D; ++d)
+              dp_lin -= 0.5 * (gp_a[d] + gp_b[d]) * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+          }
+          const Terms t = pair(solver, k, riemann::FaceState{rho_f[b], normal_speed(u_f, b, k), p_f[b], c_f[b]}, sr_f[b],
+                               own_speed(k), V_b, dp_lin);
+          f_rho += t.rho;
+          f_u0 += t.pF * V_b * rx[k];
+          if constexpr (D >= 2) f_u1 += t.pF * V_b * ry[k];
+          if constexpr (D >= 3) f_u2 += t.pF * V_b * rz[k];
+        }
+        s_rho += f_rho;
+        s_u0 += f_u0;
+        s_u1 += f_u1;
+        s_u2 += f_u2;
+      };
+      if (grad_p != nullptr)
+        fluid_pairs(std::true_type{});
+      else
+        fluid_pairs(std::false_type{});
       for (std::size_t j = static_cast<std::size_t>(a) * n_bodies, e = j + n_bodies; j < e; ++j) {
         body_force[j].setZero();
         body_torque[j] = angular_zero<D>();
@@ -131,7 +156,10 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
         for (int k = 0; k < n_w; ++k) {
           const std::size_t b = static_cast<std::size_t>(bw[k]);
           const std::size_t i = b * n_phases + k_a;  // Eq. 10 with the EOS of a's phase
-          const Terms t = pair(wall_solver, k, riemann::FaceState{rho_w[i], normal_speed(u_w, b, k), p_w[i], c_w[i]}, sr_w[i], own_speed(k), V_w);
+          Real dp_lin = 0.0;  // grad_p_a . (r_b - r_a) (0 unless renormalised)
+          for (int d = 0; d < D; ++d) dp_lin -= gp_a[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+          const Terms t = pair(wall_solver, k, riemann::FaceState{rho_w[i], normal_speed(u_w, b, k), p_w[i], c_w[i]}, sr_w[i],
+                               own_speed(k), V_w, dp_lin);
           pF_w[k] = t.pF;
           s_rho += t.rho;
           s_u0 += t.pF * V_w * wx[k];

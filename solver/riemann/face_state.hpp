@@ -18,20 +18,25 @@ struct FaceState {
 };
 
 //! Pair geometry used by the dissipation limiter: smoothing length h, distance r = |r_a - r_b| [m] and
-//! inv_r = 1/r [1/m] (the pair loop has both); g_dr = g . (r_b - r_a) [m^2/s^2] of the well-balanced u*
-//! (numerics.well_balanced; 0: the paper's Eq. 4): the pressure-based solvers remove the hydrostatic part
-//! rho~ g_dr of p_L - p_R (rho~ = 2 rho_L rho_R / (rho_L + rho_R), which pvrs_limited forms anyway).
+//! inv_r = 1/r [1/m] (the pair loop has both); and what the pressure-based solvers remove from p_L - p_R in
+//! Eq. 4's u* (numerics.u_star_dp; both 0: the paper's Eq. 4): rho~ g_dr with g_dr = g . (r_b - r_a) [m^2/s^2]
+//! ("hydrostatic"; rho~ = 2 rho_L rho_R / (rho_L + rho_R), which pvrs_limited forms anyway) and dp_lin [Pa]
+//! ("renormalised": the linear part (<grad p>_a + <grad p>_b)/2 . (r_b - r_a)).
 struct PairGeometry {
   Real h;
   Real r;
   Real inv_r;
   Real g_dr;
+  Real dp_lin = 0;
   PairGeometry(Real h_, Real r_, Real g_dr_ = 0) : h(h_), r(r_), inv_r(1.0 / r_), g_dr(g_dr_) {}
   //! With 1/r already at hand (the pair loop): no division.
-  static PairGeometry with_inv_r(Real h_, Real r_, Real inv_r_, Real g_dr_) { return {h_, r_, inv_r_, g_dr_, 0}; }
+  static PairGeometry with_inv_r(Real h_, Real r_, Real inv_r_, Real g_dr_, Real dp_lin_ = 0) {
+    return {h_, r_, inv_r_, g_dr_, dp_lin_};
+  }
 
  private:
-  PairGeometry(Real h_, Real r_, Real inv_r_, Real g_dr_, int) : h(h_), r(r_), inv_r(inv_r_), g_dr(g_dr_) {}
+  PairGeometry(Real h_, Real r_, Real inv_r_, Real g_dr_, Real dp_lin_)
+      : h(h_), r(r_), inv_r(inv_r_), g_dr(g_dr_), dp_lin(dp_lin_) {}
 };
 
 //! Star (interface) values: normal velocity u* [m/s] and pressure p* [Pa].

@@ -19,7 +19,7 @@ struct Pvrs {
   StarState operator()(const FaceState& L, const FaceState& R, const PairGeometry& g) const {
     const Real z_L = L.rho * L.c;
     const Real z_R = R.rho * R.c;
-    const Real dp_hydro = 2.0 * L.rho * R.rho / (L.rho + R.rho) * g.g_dr;  // rho~ g . (r_b - r_a)
+    const Real dp_hydro = 2.0 * L.rho * R.rho / (L.rho + R.rho) * g.g_dr + g.dp_lin;  // rho~ g . (r_b - r_a), or the linear part
     const Real u_star = pvrs_u_star(L, R, z_L, z_R, dp_hydro);
     const Real p_star = (z_R * L.p + z_L * R.p + z_L * z_R * (L.u - R.u)) / (z_L + z_R);
     return {u_star, p_star};

@@ -53,7 +53,7 @@ struct PvrsLimited {
     const Real inv_z = P * (d_rho * d_s);
     const Real du = L.u - R.u;
     const Real rho_tilde = 2.0 * L.rho * R.rho * (P * (d_z * d_s));
-    const Real u_star = (z_L * L.u + z_R * R.u + (L.p - R.p - rho_tilde * g.g_dr)) * inv_z;
+    const Real u_star = (z_L * L.u + z_R * R.u + (L.p - R.p - rho_tilde * g.g_dr - g.dp_lin)) * inv_z;
     // branch-free (the pair loops vectorise): in expansion max(du, 0) = 0 adds exactly nothing
     const Real half_c_RL = 0.5 * (R.c * R.rho * sqrt_rho_R + L.c * L.rho * sqrt_rho_L) * (P * (d_z * d_rho));
     const Real p_star = (z_R * L.p + z_L * R.p) * inv_z +

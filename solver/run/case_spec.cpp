@@ -45,7 +45,10 @@ NumericsSpec read_numerics(const toml::table* t) {
   n.riemann.kind = riemann::parse_kind(r.string("riemann", riemann::to_string(n.riemann.kind)), "numerics.riemann");
   n.riemann.limiter_alpha = r.real("limiter_alpha", n.riemann.limiter_alpha, 0.0, 10.0);
   n.wall_riemann = r.choice("wall_riemann", n.wall_riemann, {"pvrs", "same"});
-  n.well_balanced = r.boolean("well_balanced", n.well_balanced);
+  if (t->contains("well_balanced"))
+    throw InputError("numerics.well_balanced was replaced by numerics.u_star_dp: well_balanced = true is u_star_dp = "
+                     "\"hydrostatic\", false is \"eq4\" (allowed: \"eq4\", \"hydrostatic\", \"renormalised\")");
+  n.u_star_dp = r.choice("u_star_dp", n.u_star_dp, {"eq4", "hydrostatic", "renormalised"});
   n.dummy_pressure = r.choice("dummy_pressure", n.dummy_pressure, {"per_phase", "all_phases"});
   n.cfl = r.real("cfl", n.cfl, 0.0, 1.0, true);
   n.pressure_cutoff = eos::parse_pressure_cutoff(r.string("pressure_cutoff", eos::to_string(n.pressure_cutoff)),
@@ -254,7 +257,7 @@ toml::table to_toml(const CaseSpec& s) {
                                    {"riemann", riemann::to_string(n.riemann.kind)},
                                    {"limiter_alpha", n.riemann.limiter_alpha},
                                    {"wall_riemann", n.wall_riemann},
-                                   {"well_balanced", n.well_balanced},
+                                   {"u_star_dp", n.u_star_dp},
                                    {"dummy_pressure", n.dummy_pressure},
                                    {"cfl", n.cfl},
                                    {"pressure_cutoff", eos::to_string(n.pressure_cutoff)},

@@ -30,11 +30,13 @@ struct NumericsSpec {
   //! "pvrs" (the full acoustic dissipation at walls: stops fast, low-density air jets from crossing the
   //! dummy layers, but acts as a wall friction on flows along a wall: it delays a dam-break surge).
   std::string wall_riemann = "same";
-  //! Remove the hydrostatic part rho~ g . (r_b - r_a) of p_L - p_R from u* (Eq. 4) [U]. Without it the u*
-  //! pressure term diffuses density wherever the kernel is truncated (free surface, walls) even at rest:
-  //! the hydrostatic tank gains energy and pressure until a particle escapes (verification/long_run).
-  //! Default on: `false` is the paper's Eq. 4 as written.
-  bool well_balanced = true;
+  //! The pressure-difference term (p_L - p_R - Delta)/(Z_L + Z_R) of Eq. 4's u* [U]: "eq4" (Delta = 0, the paper as
+  //! written: at rest it diffuses density wherever the kernel is truncated, and the hydrostatic tank gains
+  //! energy until a particle escapes), "hydrostatic" (Delta = rho~ g . (r_b - r_a): zero at rest in the bulk; the
+  //! tank's energy still grows slowly) or "renormalised" (Delta = (<grad p>_a + <grad p>_b)/2 . (r_b - r_a) with
+  //! renormalised gradients, physics/pressure_gradient.hpp: exact for any linear p, one more neighbour sweep per
+  //! evaluation). verification/long_run/README.md has the measurements.
+  std::string u_star_dp = "hydrostatic";
   //! Pressure a fluid particle of phase k meets at a wall dummy [U] (physics/wall_dummy.hpp): "all_phases"
   //! (Eq. 9 summed over water and air, method.md §4) or "per_phase" (Eq. 9 over phase-k fluid only: a dummy
   //! above the water line no longer extrapolates the water's hydrostatic gradient into the air).

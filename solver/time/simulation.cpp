@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "physics/pressure_gradient.hpp"
 #include "physics/riemann_sph.hpp"
 #include "physics/shifting.hpp"
 #include "physics/wall_dummy.hpp"
@@ -54,6 +55,8 @@ template <int D>
 Simulation<D>::Simulation(const run::CaseSpec& spec, Scene<D> scene)
     : spec_(spec),
       per_phase_dummy_(spec.numerics.dummy_pressure == "per_phase"),
+      well_balanced_(spec.numerics.u_star_dp == "hydrostatic"),
+      renormalised_(spec.numerics.u_star_dp == "renormalised"),
       fluid_(std::move(scene.fluid)),
       walls_(std::move(scene.walls)),
       bodies_(std::move(scene.bodies)),
@@ -221,13 +224,23 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   for (const auto& b : bodies_) body_centres_.push_back(b.x_c);
   body_force_.resize(fluid_.x.size() * bodies_.size());
   body_torque_.resize(body_force_.size());
+  const Vec<D>* grad_p = nullptr;
+  if (renormalised_) {  // V = m/rho first: the gradient sweep reads it for every neighbour (the rate sweep refills it)
+    std::vector<Real>& V = rate_scratch_.V;
+    V.resize(fluid_.x.size());
+    const Index n = static_cast<Index>(fluid_.x.size());
+#pragma omp parallel for schedule(static)
+    for (Index b = 0; b < n; ++b) V[static_cast<std::size_t>(b)] = fluid_.m[b] / fluid_.rho[b];
+    physics::renormalised_pressure_gradient(fluid_, fluid_cells_, W_, g, V, grad_p_);
+    grad_p = grad_p_.data();
+  }
   riemann::visit(spec_.numerics.riemann, [&](const auto& solver) {
     if (spec_.numerics.wall_riemann == "pvrs")
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, riemann::Pvrs{}, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced, rate_scratch_);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_);
     else
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, solver, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, spec_.numerics.well_balanced, rate_scratch_);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_);
   });
   const auto t2 = Clock::now();
   reduce_body_loads(t);

@@ -91,11 +91,14 @@ class Simulation {
 
   run::CaseSpec spec_;
   bool per_phase_dummy_;  //!< numerics.dummy_pressure == "per_phase", decided once
+  bool well_balanced_;    //!< numerics.u_star_dp == "hydrostatic", decided once
+  bool renormalised_;     //!< numerics.u_star_dp == "renormalised", decided once
   Fluid<D> fluid_;
   Walls<D> walls_;
   std::vector<RigidBody<D>> bodies_, bodies0_;
   std::vector<Vec<D>> body_force_, body_centres_;
   std::vector<Angular<D>> body_torque_;
+  std::vector<Vec<D>> grad_p_;  //!< renormalised pressure gradients (numerics.u_star_dp = "renormalised" only)
   physics::RateScratch rate_scratch_;  //!< V = m/rho and sqrt(rho) per particle and evaluation (riemann_sph.hpp)
   std::vector<eos::Tait> eos_;
   Real h_;

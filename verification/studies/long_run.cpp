@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
     std::map<sph::Index, Real> y0;  // initial height by particle id: where the potential energy goes (rows.dat)
     for (sph::Index a = 0; a < sim.fluid().n_local; ++a) y0[sim.fluid().id[a]] = sim.fluid().x[a][1];
     Real E_ref = NAN, p_ref = NAN;
+    Real growth_max = -INFINITY;  // largest E(t) - E(t_ref) of the samples (every 500 steps) after t_ref
     auto umax = [&] {
       double u = 0;
       for (const auto& v : sim.fluid().u) u = std::max(u, v.norm());
@@ -118,6 +119,7 @@ int main(int argc, char** argv) {
       }
       if (sim.step_count() % 500 == 0) {
         const auto P = parts();
+        if (!std::isnan(E_ref)) growth_max = std::max(growth_max, P[0] + P[1] + P[2] - E_ref);
         hist << sim.step_count() << " " << sim.time() << " " << (P[0] + P[1] + P[2] - E0) / E_scale << " "
              << (std::isnan(p_ref) ? NAN : bottom() / p_ref) << " " << umax() << " " << (P[0] - P0[0]) / E_scale << " "
              << (P[1] - P0[1]) / E_scale << " " << (P[2] - P0[2]) / E_scale << "\n";
@@ -151,6 +153,8 @@ int main(int argc, char** argv) {
     log.at_least(tag + "steps run", static_cast<double>(sim.step_count()), static_cast<double>(min_steps), "issue 7: at least 1e5 steps");
     log.at_most(tag + "|E(t_end) - E(t_ref)| / (M g H / 2)", std::fabs(E1 - E_ref) / E_scale, b_E.max, b_E.why);
     log.at_most(tag + "(E(t_end) - E(t_ref)) / (M g H / 2)", (E1 - E_ref) / E_scale, b_G.max, b_G.why);
+    log.at_most(tag + "max over t of (E(t) - E(t_ref)) / (M g H / 2), every 500 steps", std::max(growth_max, E1 - E_ref) / E_scale,
+                b_G.max, "no drift beyond the bound at any time, not only at t_end: " + b_G.why);
     log.at_most(tag + "|p_bottom(t_end) / p_bottom(t_ref) - 1|", std::fabs(p1 / p_ref - 1.0), b_p.max, b_p.why);
     log.at_most(tag + "pressure profile L2 / (rho g H) at t_end", std::sqrt(num / den), b_l2.max, b_l2.why);
     }

@@ -1,11 +1,15 @@
 //! \file pressure_gradient.hpp
 //! \brief The renormalised pressure gradient of every fluid particle, for numerics.u_star_dp = "renormalised"
 //! (run/case_spec.hpp; verification/long_run/README.md): one neighbour sweep over the fluid particles of all
-//! phases (walls excluded: their dummy pressures are themselves extrapolated from the fluid),
+//! phases and the wall dummies,
 //!   <grad p>_a = B_a^-1 sum_b (p_b - p_a) grad_a W_ab V_b,   B_a = -sum_b V_b r_ab (x) grad_a W_ab,
 //! with grad_a W_ab = F r_ab, r_ab = r_a - r_b (Randles & Libersky 1996; Bonet & Lok 1999): exact for a linear
-//! p whatever the neighbour set (a truncated kernel at a free surface or a wall included) as long as B_a is
-//! invertible; B_a = I for a full kernel on a regular lattice. Where det B_a <= kMinDetB (splashes, isolated
+//! p whatever the neighbour set (a truncated kernel at a free surface included) as long as B_a is invertible;
+//! B_a = I for a full kernel on a regular lattice. A dummy enters with its volume dx^D and the pressure a's phase
+//! meets there (Walls::p_k, Eq. 9's extrapolation, which is the hydrostatic field's value at rest): the walls
+//! complete the kernel, so next to a wall B_a stays near I and only the free surface truncates it (session 8:
+//! without the dummies the corner particles of the free surface fell back to rho g, and the long-run tank's
+//! energy excursion was 3.6e-4 instead of 2.6e-4 M g H/2). Where det B_a <= kMinDetB (splashes, isolated
 //! particles: few neighbours on one side) the gradient is the hydrostatic rho_a g instead [U].
 //! The u* of a pair then removes (<grad p>_a + <grad p>_b)/2 . (r_b - r_a) from p_L - p_R (Antuono et al. 2012's
 //! correction of the delta-SPH diffusion, applied to Eq. 4's pressure term).
@@ -28,43 +32,54 @@ namespace sph::physics {
 //! gradient large enough to blow the run up (u = 53 m/s at t = 0.46 s).
 inline constexpr Real kMinDetB = 0.2;
 
-//! grad_p[a] for a < f.n_local [Pa/m]; V[b] = m_b / rho_b of every fluid particle (the rate sweep's scratch).
+//! grad_p[a] for a < f.n_local [Pa/m]; V[b] = m_b / rho_b of every fluid particle (the rate sweep's scratch);
+//! w.p_k as wall_dummy_pressure left it (n_phases values per dummy).
 template <int D>
-void renormalised_pressure_gradient(const Fluid<D>& f, const CellList<D>& fluid_cells, const kernels::Gaussian<D>& W,
+void renormalised_pressure_gradient(const Fluid<D>& f, const CellList<D>& fluid_cells, const Walls<D>& w,
+                                    const CellList<D>& wall_cells, int n_phases, const kernels::Gaussian<D>& W,
                                     const Vec<D>& g, const std::vector<Real>& V, std::vector<Vec<D>>& grad_p) {
   grad_p.resize(f.x.size());
   const Real r2_max = W.support_radius2();
   const Real *p_f = f.p.data(), *V_f = V.data();
+  const Real V_w = w.volume;
 #pragma omp parallel
   {
     PairBuffer<D> nb;
 #pragma omp for schedule(static)
     for (Index a = 0; a < f.n_local; ++a) {
+      const Real p_a = p_f[a];
+      Real b00 = 0, b01 = 0, b02 = 0, b11 = 0, b12 = 0, b22 = 0, g0 = 0, g1 = 0, g2 = 0;
+      // the symmetric B and G as scalars (the loop vectorises); unused components stay 0
+      auto sweep = [&](const Real* p_b, const Real* V_b, std::size_t stride, std::size_t off) {
+        const Index* bf = nb.b.data();
+        const Real *F = nb.F.data(), *rx = nb.r_ab[0].data(), *ry = nb.r_ab[D >= 2 ? 1 : 0].data(),
+                   *rz = nb.r_ab[D >= 3 ? 2 : 0].data();
+#pragma omp simd reduction(+ : b00, b01, b02, b11, b12, b22, g0, g1, g2)
+        for (int k = 0; k < nb.n; ++k) {
+          const std::size_t b = static_cast<std::size_t>(bf[k]);
+          const Real FV = F[k] * (V_b ? V_b[b] : V_w), dpFV = (p_b[b * stride + off] - p_a) * FV;
+          b00 -= FV * rx[k] * rx[k];
+          g0 += dpFV * rx[k];
+          if constexpr (D >= 2) {
+            b01 -= FV * rx[k] * ry[k];
+            b11 -= FV * ry[k] * ry[k];
+            g1 += dpFV * ry[k];
+          }
+          if constexpr (D >= 3) {
+            b02 -= FV * rx[k] * rz[k];
+            b12 -= FV * ry[k] * rz[k];
+            b22 -= FV * rz[k] * rz[k];
+            g2 += dpFV * rz[k];
+          }
+        }
+      };
       nb.gather(fluid_cells, f.x, f.x[a], r2_max);
       nb.kernel(W, false);
-      const Real p_a = p_f[a];
-      const Index* bf = nb.b.data();
-      const Real *F = nb.F.data(), *rx = nb.r_ab[0].data(), *ry = nb.r_ab[D >= 2 ? 1 : 0].data(),
-                 *rz = nb.r_ab[D >= 3 ? 2 : 0].data();
-      // the symmetric B and G as scalars (the loop vectorises); unused components stay 0
-      Real b00 = 0, b01 = 0, b02 = 0, b11 = 0, b12 = 0, b22 = 0, g0 = 0, g1 = 0, g2 = 0;
-#pragma omp simd reduction(+ : b00, b01, b02, b11, b12, b22, g0, g1, g2)
-      for (int k = 0; k < nb.n; ++k) {
-        const std::size_t b = static_cast<std::size_t>(bf[k]);
-        const Real FV = F[k] * V_f[b], dpFV = (p_f[b] - p_a) * FV;
-        b00 -= FV * rx[k] * rx[k];
-        g0 += dpFV * rx[k];
-        if constexpr (D >= 2) {
-          b01 -= FV * rx[k] * ry[k];
-          b11 -= FV * ry[k] * ry[k];
-          g1 += dpFV * ry[k];
-        }
-        if constexpr (D >= 3) {
-          b02 -= FV * rx[k] * rz[k];
-          b12 -= FV * ry[k] * rz[k];
-          b22 -= FV * rz[k] * rz[k];
-          g2 += dpFV * rz[k];
-        }
+      sweep(p_f, V_f, 1, 0);
+      if (w.size() > 0) {
+        nb.gather(wall_cells, w.x, f.x[a], r2_max);
+        nb.kernel(W, false);
+        sweep(w.p_k.data(), nullptr, static_cast<std::size_t>(n_phases), static_cast<std::size_t>(f.phase[a]));
       }
       const Real bs[3][3] = {{b00, b01, b02}, {b01, b11, b12}, {b02, b12, b22}}, gs[3] = {g0, g1, g2};
       Mat<D> B;

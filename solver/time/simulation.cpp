@@ -231,7 +231,7 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
     const Index n = static_cast<Index>(fluid_.x.size());
 #pragma omp parallel for schedule(static)
     for (Index b = 0; b < n; ++b) V[static_cast<std::size_t>(b)] = fluid_.m[b] / fluid_.rho[b];
-    physics::renormalised_pressure_gradient(fluid_, fluid_cells_, W_, g, V, grad_p_);
+    physics::renormalised_pressure_gradient(fluid_, fluid_cells_, walls_, wall_cells_, static_cast<int>(eos_.size()), W_, g, V, grad_p_);
     grad_p = grad_p_.data();
   }
   riemann::visit(spec_.numerics.riemann, [&](const auto& solver) {

@@ -296,10 +296,19 @@ int main(int argc, char** argv) {
                   "x, u, rho, p, c, m, phase (sorted by id, memcmp) and t after " + std::to_string(steps_done) +
                       " steps: every sweep is a gather over a fixed neighbour order (cell_list.hpp), no reduction depends on the thread count");
     };
-    for (const auto& C : thread_cases) {
-      const auto spec = sph::run::load_case(path(C), {});
-      if (spec.dim == 3) thread_run(std::integral_constant<int, 3>{}, C, spec);
-      else thread_run(std::integral_constant<int, 2>{}, C, spec);
+    auto thread_case = [&](const std::string& C, const std::string& label, const std::vector<std::string>& set) {
+      const auto spec = sph::run::load_case(path(C), set);
+      if (spec.dim == 3) thread_run(std::integral_constant<int, 3>{}, label, spec);
+      else thread_run(std::integral_constant<int, 2>{}, label, spec);
+    };
+    for (const auto& C : thread_cases) thread_case(C, C, {});
+    // [[thread_variant]]: a thread case with overrides (an option the plain cases do not exercise)
+    for (const toml::table* t : top.tables("thread_variant")) {
+      sph::io::TableReader v(*t, "thread_variant");
+      const std::string C = v.string("case", std::nullopt), label = v.string("name", std::nullopt);
+      const std::vector<std::string> set = v.strings("set", {}, {});
+      v.finish();
+      thread_case(C, label, set);
     }
     omp_set_num_threads(threads_before);
 

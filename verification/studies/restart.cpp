@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
       for (const auto& e : *run->get_as<toml::array>("set")) sets.push_back(e.value<std::string>().value());
       const long stop = (*run)["stop_after_steps"].value<long>().value();
       const auto spec = sph::run::load_case(case_file, sets);
+      const std::string id = run->get_as<std::string>("name") ? run->get_as<std::string>("name")->get() : spec.id;  // checks' label
       const fs::path a = fs::path(args.out) / ("run" + std::to_string(k) + "_continuous");
       const fs::path b = fs::path(args.out) / ("run" + std::to_string(k) + "_restarted");
       fs::remove_all(a);
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
       opt.out_dir = b.string();
       opt.stop_after_steps = stop;
       const auto first = sph::run::run_case(spec, opt);
-      log.holds(spec.id + ": the first part stopped with a checkpoint", first.status == "interrupted" && fs::exists(first.checkpoint),
+      log.holds(id + ": the first part stopped with a checkpoint", first.status == "interrupted" && fs::exists(first.checkpoint),
                 "the stop after N steps must write checkpoint_NNNNNN.h5 (as SIGINT and --wall-time do)");
       opt.stop_after_steps = 0;
       opt.restart = first.checkpoint;
@@ -79,10 +80,10 @@ int main(int argc, char** argv) {
         if (va.size() != vb.size()) { differing += static_cast<long>(std::max(va.size(), vb.size())); continue; }
         for (std::size_t i = 0; i < va.size(); ++i) differing += std::memcmp(&va[i], &vb[i], sizeof(double)) != 0;
       }
-      log.at_most(spec.id + ": values differing in the final snapshot (restarted vs continuous)", static_cast<double>(differing), 0.0, why);
-      log.holds(spec.id + ": same final snapshot name (same step count)", fs::path(fa).filename() == fs::path(fb).filename(), why);
+      log.at_most(id + ": values differing in the final snapshot (restarted vs continuous)", static_cast<double>(differing), 0.0, why);
+      log.holds(id + ": same final snapshot name (same step count)", fs::path(fa).filename() == fs::path(fb).filename(), why);
       const std::string pa = sph::run::read_text((a / "probes.csv").string()), pb = sph::run::read_text((b / "probes.csv").string());
-      if (!pa.empty() || !pb.empty()) log.holds(spec.id + ": probes.csv identical", pa == pb, why + "; probe rows appended after the restart");
+      if (!pa.empty() || !pb.empty()) log.holds(id + ": probes.csv identical", pa == pb, why + "; probe rows appended after the restart");
       ++k;
     }
     std::cout << "restart: " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";

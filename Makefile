@@ -23,9 +23,10 @@ verify: build
 verify-full: build
 	@BUILD=$(BUILD) JOBS=$(JOBS) SLAMSPH_TIER=full scripts/verify
 
-# validation cases at TIER (default|paper), build/reports/validation.pdf; CASES="id ..." for a subset
+# validation cases at TIER (default|paper), build/reports/validation.pdf; CASES="id ..." for a subset,
+# THREADS per case (default 1), WALL_TIME=S to stop with checkpoints (the same command continues)
 validate: build
-	@BUILD=$(BUILD) TIER=$(TIER) JOBS=$(JOBS) CASES="$(CASES)" scripts/validate
+	@BUILD=$(BUILD) TIER=$(TIER) JOBS=$(JOBS) CASES="$(CASES)" THREADS="$(THREADS)" WALL_TIME="$(WALL_TIME)" scripts/validate
 
 # rebuild the PDFs from existing data only
 reports: build

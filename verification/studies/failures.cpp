@@ -95,15 +95,21 @@ int main(int argc, char** argv) {
       // scenarios with the same `folder` share their output folder (the first one starts it empty): a run
       // interrupted by one scenario is continued by the next
       const std::string folder = r.string("folder", "scenario" + std::to_string(k));
+      // a repository script (e.g. scripts/validate) instead of slamsph, with environment settings NAME=VALUE
+      const std::string script = r.string("script", "");
+      const auto env = r.strings("env", {}, {});
       r.finish();
       const fs::path dir = fs::absolute(fs::path(args.out)) / folder;
       if (!started.count(folder)) fs::remove_all(dir);
       started.insert(folder);
       fs::create_directories(dir);
-      std::string cmd = "cd " + quote(root.string()) + " && " + quote(exe.string());
+      std::string cmd = "cd " + quote(root.string()) + " && env";
+      for (const auto& e : env) cmd += " " + quote(e);
+      cmd += " " + quote(script.empty() ? exe.string() : script);
       for (const auto& s : a) cmd += " " + quote(s);
       if (with_out) cmd += " --out " + quote((dir / "run").string());
-      cmd += " --threads 2 > " + quote((dir / "output.log").string()) + " 2>&1";
+      if (script.empty()) cmd += " --threads 2";
+      cmd += " > " + quote((dir / "output.log").string()) + " 2>&1";
       const int status = std::system(cmd.c_str());
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
       const std::string text = slurp(dir / "output.log");

@@ -20,6 +20,7 @@
 #include "neighbors/cell_list.hpp"
 #include "neighbors/pair_buffer.hpp"
 #include "particles/particles.hpp"
+#include "physics/free_surface.hpp"
 #include "physics/wall_dummy.hpp"
 #include "riemann/face_state.hpp"
 
@@ -35,13 +36,18 @@ struct RateScratch {
 //! `well_balanced` removes rho~ g . (r_b - r_a) from p_L - p_R in u* ("hydrostatic"); `grad_p` (the renormalised
 //! gradient of every fluid particle, pressure_gradient.hpp, or nullptr) removes (grad_p_a + grad_p_b)/2 . (r_b - r_a)
 //! in fluid pairs and grad_p_a . (r_b - r_a) in wall pairs ("renormalised": the dummies have no gradient).
+//! With `detect` (the corrector's evaluation when shifting is on) the sweep also classifies the heavy phase
+//! into `surface` (free_surface.hpp) from the neighbours it has gathered: grad C and M over the heavy-phase
+//! fluid neighbours and the walls, at the positions of this evaluation (as DualSPHysics forms its shifting
+//! sums in the corrector's interaction); mark_near_surface is the caller's (it needs every class first).
 template <int D, class Solver, class WallSolver>
 void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells,
                        const CellList<D>& wall_cells, const std::vector<eos::Tait>& eos,
                        const kernels::Gaussian<D>& W, const Solver& solver, const WallSolver& wall_solver, const Vec<D>& g,
                        std::vector<Real>& drho, std::vector<Vec<D>>& du, const std::vector<Vec<D>>& body_centres,
                        std::vector<Vec<D>>& body_force, std::vector<Angular<D>>& body_torque, bool well_balanced,
-                       const Vec<D>* grad_p, RateScratch& scratch) {
+                       const Vec<D>* grad_p, RateScratch& scratch, const FreeSurfaceParams* detect = nullptr,
+                       SurfaceField<D>* surface = nullptr) {
   const std::size_t n_bodies = body_centres.size();
   const Real h = W.h();
   const Real r2_max = W.support_radius2();
@@ -58,6 +64,8 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
   scratch.sqrt_rho_w.resize(w.rho_k.size());
   Real *V_f = scratch.V.data(), *sr_f = scratch.sqrt_rho.data(), *sr_w = scratch.sqrt_rho_w.data();
   const Index n_wk = static_cast<Index>(w.rho_k.size());
+  const int* phase_f = f.phase.data();
+  if (detect != nullptr) resize_surface(f, *surface);
 #pragma omp parallel
   {
 #pragma omp for schedule(static) nowait
@@ -70,7 +78,7 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
   }
 #pragma omp parallel
   {
-    PairBuffer<D> nb;
+    PairBuffer<D> nb, wn;  // fluid, wall neighbours (nb is kept for the umbrella scan of the detection)
 #pragma omp for schedule(static)
     for (Index a = 0; a < f.n_local; ++a) {
       const Vec<D> x_a = f.x[a];
@@ -83,28 +91,28 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
       struct Terms {
         Real rho, pF;
       };
-      auto pair = [&](const auto& pair_solver, int k, const riemann::FaceState& L, Real sqrt_rho_L, Real u_R, Real V_b,
-                      Real dp_lin) {
+      auto pair = [&](const PairBuffer<D>& buf, const auto& pair_solver, int k, const riemann::FaceState& L, Real sqrt_rho_L,
+                      Real u_R, Real V_b, Real dp_lin) {
         const std::size_t kk = static_cast<std::size_t>(k);
-        const Real r = nb.r[kk], F = nb.F[kk], inv_r = nb.inv_r[kk];
+        const Real r = buf.r[kk], F = buf.F[kk], inv_r = buf.inv_r[kk];
         const riemann::FaceState R{rho_a, u_R, p_a, c_a};
         Real g_r = 0.0;
-        for (int d = 0; d < D; ++d) g_r += g[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+        for (int d = 0; d < D; ++d) g_r += g[d] * buf.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
         // well-balanced u*: the solver removes rho~ g . (r_b - r_a) from p_L - p_R (numerics.u_star_dp = "hydrostatic")
         const riemann::StarState st =
             star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, -wb * g_r, dp_lin), sqrt_rho_L, sqrt_rho_a);
         return Terms{(st.u_star - R.u) * F * r * V_b, st.p_star * F};
       };
       // u . e_ab of velocity u (packed, index j) along pair k
-      auto normal_speed = [&](const Real* u, std::size_t j, int k) {
+      auto normal_speed = [&](const PairBuffer<D>& buf, const Real* u, std::size_t j, int k) {
         Real s = 0.0;
-        for (int d = 0; d < D; ++d) s += u[D * j + static_cast<std::size_t>(d)] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
-        return s * nb.inv_r[static_cast<std::size_t>(k)];
+        for (int d = 0; d < D; ++d) s += u[D * j + static_cast<std::size_t>(d)] * buf.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+        return s * buf.inv_r[static_cast<std::size_t>(k)];
       };
-      auto own_speed = [&](int k) {
+      auto own_speed = [&](const PairBuffer<D>& buf, int k) {
         Real s = 0.0;
-        for (int d = 0; d < D; ++d) s += u_a[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
-        return s * nb.inv_r[static_cast<std::size_t>(k)];
+        for (int d = 0; d < D; ++d) s += u_a[d] * buf.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+        return s * buf.inv_r[static_cast<std::size_t>(k)];
       };
       nb.gather(fluid_cells, f.x, x_a, r2_max);
       nb.kernel(W, true);
@@ -112,20 +120,22 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
       const Index* bf = nb.b.data();
       const Real *rx = nb.r_ab[0].data(), *ry = nb.r_ab[D >= 2 ? 1 : 0].data(), *rz = nb.r_ab[D >= 3 ? 2 : 0].data();
       // the fluid pairs; `renormalised` is a compile-time choice (no per-pair test of the option)
+      Real* V_k = nb.s.data();
       auto fluid_pairs = [&](auto renormalised) {
         Real f_rho = 0.0, f_u0 = 0.0, f_u1 = 0.0, f_u2 = 0.0;
 #pragma omp simd reduction(+ : f_rho, f_u0, f_u1, f_u2)
         for (int k = 0; k < n_f; ++k) {
           const std::size_t b = static_cast<std::size_t>(bf[k]);
           const Real V_b = V_f[b];
+          V_k[k] = V_b;  // for the detection's sums below (a contiguous copy: no second gather)
           Real dp_lin = 0.0;  // (grad_p_a + grad_p_b)/2 . (r_b - r_a) = -(...)/2 . r_ab
           if constexpr (decltype(renormalised)::value) {
             const Real* gp_b = grad_p[b].data();
             for (int d = 0; d < D; ++d)
               dp_lin -= 0.5 * (gp_a[d] + gp_b[d]) * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
           }
-          const Terms t = pair(solver, k, riemann::FaceState{rho_f[b], normal_speed(u_f, b, k), p_f[b], c_f[b]}, sr_f[b],
-                               own_speed(k), V_b, dp_lin);
+          const Terms t = pair(nb, solver, k, riemann::FaceState{rho_f[b], normal_speed(nb, u_f, b, k), p_f[b], c_f[b]}, sr_f[b],
+                               own_speed(nb, k), V_b, dp_lin);
           f_rho += t.rho;
           f_u0 += t.pF * V_b * rx[k];
           if constexpr (D >= 2) f_u1 += t.pF * V_b * ry[k];
@@ -140,26 +150,33 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
         fluid_pairs(std::true_type{});
       else
         fluid_pairs(std::false_type{});
+      // the detection's sums over the heavy-phase fluid neighbours (a loop of its own: the pair loop keeps its registers)
+      const bool classify = D >= 2 && detect != nullptr && f.phase[a] == 0;  // (no detection in 1D: case_spec refuses it)
+      SurfaceSums S;
+      if (classify && n_phases == 1)
+        add_surface_sums(nb, [V_k](int k) { return V_k[k]; }, S);
+      else if (classify)
+        add_surface_sums(nb, [V_k, phase_f, bf](int k) { return phase_f[bf[k]] == 0 ? V_k[k] : Real(0); }, S);
       for (std::size_t j = static_cast<std::size_t>(a) * n_bodies, e = j + n_bodies; j < e; ++j) {
         body_force[j].setZero();
         body_torque[j] = angular_zero<D>();
       }
       if (w.size() > 0) {
         const std::size_t k_a = static_cast<std::size_t>(f.phase[a]);
-        nb.gather(wall_cells, w.x, x_a, r2_max);
-        nb.kernel(W, true);
-        const int n_w = nb.n;
-        const Index* bw = nb.b.data();
-        Real* pF_w = nb.s.data();
-        const Real *wx = nb.r_ab[0].data(), *wy = nb.r_ab[D >= 2 ? 1 : 0].data(), *wz = nb.r_ab[D >= 3 ? 2 : 0].data();
+        wn.gather(wall_cells, w.x, x_a, r2_max);
+        wn.kernel(W, true);
+        const int n_w = wn.n;
+        const Index* bw = wn.b.data();
+        Real* pF_w = wn.s.data();
+        const Real *wx = wn.r_ab[0].data(), *wy = wn.r_ab[D >= 2 ? 1 : 0].data(), *wz = wn.r_ab[D >= 3 ? 2 : 0].data();
 #pragma omp simd reduction(+ : s_rho, s_u0, s_u1, s_u2)
         for (int k = 0; k < n_w; ++k) {
           const std::size_t b = static_cast<std::size_t>(bw[k]);
           const std::size_t i = b * n_phases + k_a;  // Eq. 10 with the EOS of a's phase
           Real dp_lin = 0.0;  // grad_p_a . (r_b - r_a) (0 unless renormalised)
-          for (int d = 0; d < D; ++d) dp_lin -= gp_a[d] * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
-          const Terms t = pair(wall_solver, k, riemann::FaceState{rho_w[i], normal_speed(u_w, b, k), p_w[i], c_w[i]}, sr_w[i],
-                               own_speed(k), V_w, dp_lin);
+          for (int d = 0; d < D; ++d) dp_lin -= gp_a[d] * wn.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+          const Terms t = pair(wn, wall_solver, k, riemann::FaceState{rho_w[i], normal_speed(wn, u_w, b, k), p_w[i], c_w[i]}, sr_w[i],
+                               own_speed(wn, k), V_w, dp_lin);
           pF_w[k] = t.pF;
           s_rho += t.rho;
           s_u0 += t.pF * V_w * wx[k];
@@ -173,7 +190,7 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
             const int kb = w.body[b];
             if (kb < 0) continue;
             // reaction on the body: F_ab = 2 p* V_a V_b grad_a W_ab
-            const Vec<D> F_ab = (2.0 * pF_w[k] * V_a * V_w) * nb.rvec(k);
+            const Vec<D> F_ab = (2.0 * pF_w[k] * V_a * V_w) * wn.rvec(k);
             const std::size_t j = static_cast<std::size_t>(a) * n_bodies + static_cast<std::size_t>(kb);
             body_force[j] += F_ab;
             if constexpr (D >= 2) {
@@ -182,6 +199,13 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
             }
           }
         }
+      }
+      if (classify && w.size() > 0) add_surface_sums(wn, [V_w](int) { return V_w; }, S);
+      if constexpr (D >= 2) {
+        if (classify)
+          classify_particle(static_cast<std::size_t>(a), S, nb, [&](int k) { return phase_f[bf[k]] == 0; }, *detect, h, *surface);
+        else if (detect != nullptr)
+          clear_surface(static_cast<std::size_t>(a), *surface);
       }
       drho[a] = -2.0 * rho_a * s_rho;
       Vec<D> s_u;

@@ -29,8 +29,10 @@ struct ShiftingParams {
   Real rho0_heavy = 1000;        //!< reference density of the heavy phase [kg/m^3] (volumes of the div sum)
 };
 
-//! Shifts the fluid particle positions in place. `surface` must hold the detection of the current
-//! positions (detect_free_surface); `shift` is scratch. Returns the largest |delta r| applied [m].
+//! Shifts the fluid particle positions in place. `surface` holds the classes, normals and grad C of the heavy
+//! phase in the current particle order: the time step's come from its corrector's rate sweep, at phi^{n+1/2}
+//! (riemann_sph.hpp; detect_free_surface computes the same at the current positions); `shift` is scratch
+//! (it may be surface.grad_C). Returns the largest |delta r| applied [m].
 template <int D>
 Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells, const CellList<D>& wall_cells,
                      const kernels::Gaussian<D>& W, const ShiftingParams& prm, Real dt, const SurfaceField<D>& surface,

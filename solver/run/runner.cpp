@@ -71,6 +71,7 @@ struct Manifest {
     o.precision(10);
     o << "{\n  \"status\": \"" << status << "\",\n  \"message\": \"" << json_escape(message) << "\",\n"
       << "  \"git_sha\": \"" << kGitSha << "\",\n  \"git_dirty\": " << (kGitDirty ? "true" : "false") << ",\n"
+      << "  \"solver_hash\": \"" << kSolverHash << "\",\n"
       << "  \"config_hash\": \"" << config_hash << "\",\n  \"threads\": " << threads << ",\n"
       << "  \"steps\": " << steps << ",\n  \"t\": " << t << ",\n  \"wall_seconds\": " << wall << ",\n"
       << "  \"fluid_particles\": " << particles << ",\n  \"wall_particles\": " << walls << ",\n"
@@ -380,6 +381,12 @@ std::string resumable_checkpoint(const std::string& dir, const std::string& hash
   const std::string key = "continue with --restart ";
   const std::size_t k = j.find(key);
   if (k == std::string::npos) return "";
+  if (j.find("\"solver_hash\": \"" + std::string(kSolverHash) + "\"") == std::string::npos) {
+    // a continuation by other numerics would be a run of two codes, bit-identical to neither
+    std::cout << "the interrupted run in " << dir << " was made by other solver code (run.json has not solver_hash "
+              << kSolverHash << "): starting it again" << std::endl;
+    return "";
+  }
   const std::size_t e = j.find('"', k + key.size());
   const std::string cp = j.substr(k + key.size(), e == std::string::npos ? std::string::npos : e - k - key.size());
   return std::filesystem::exists(cp) ? cp : "";

@@ -35,7 +35,8 @@ std::string read_text(const std::string& path);
 //! failure of the same engine), "" otherwise (run again).
 std::string cached_run_status(const std::string& dir, const std::string& config_hash);
 //! The checkpoint an interrupted run in `dir` left (run.json: same configuration hash, status "interrupted",
-//! the file present), or "".
+//! the same solver hash as this build, i.e. the same numerics: kSolverHash of version.hpp; the file present),
+//! or "" (with a note on standard output when only the solver hash differs).
 std::string resumable_checkpoint(const std::string& dir, const std::string& config_hash);
 //! For the validation drivers: runs `spec` into opt.out_dir, continuing from the checkpoint of an interrupted
 //! run of the same configuration there (resumable_checkpoint); throws Interrupted (naming the checkpoint and

@@ -152,9 +152,9 @@ void Simulation<D>::update_eos() {
 
 template <int D>
 void Simulation<D>::rebuild_neighbours() {
-  const auto& order = fluid_cells_.build(fluid_.x);  // x0_, rho0_, rate_scratch_.V are scratch here (simulation.hpp)
-  permute(fluid_.x, order, x0_);
-  permute(fluid_.u, order, x0_);
+  const auto& order = fluid_cells_.build(fluid_.x);  // vec_scratch_, rho0_, rate_scratch_.V are scratch here (simulation.hpp)
+  permute(fluid_.x, order, vec_scratch_);
+  permute(fluid_.u, order, vec_scratch_);
   permute(fluid_.rho, order, rho0_);
   permute(fluid_.p, order, rho0_);
   permute(fluid_.c, order, rho0_);
@@ -211,7 +211,7 @@ void Simulation<D>::reduce_body_loads(Real t) {
 }
 
 template <int D>
-void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du) {
+void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du, bool detect) {
   const auto t0 = Clock::now();
   walls_.set_time(t);
   place_body_dummies();
@@ -234,14 +234,18 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
     physics::renormalised_pressure_gradient(fluid_, fluid_cells_, walls_, wall_cells_, static_cast<int>(eos_.size()), W_, g, V, grad_p_);
     grad_p = grad_p_.data();
   }
+  const physics::FreeSurfaceParams fs = surface_params();
+  const physics::FreeSurfaceParams* det = detect ? &fs : nullptr;
+  physics::SurfaceField<D>* out = detect ? &surface_ : nullptr;
   riemann::visit(spec_.numerics.riemann, [&](const auto& solver) {
     if (spec_.numerics.wall_riemann == "pvrs")
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, riemann::Pvrs{}, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out);
     else
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, solver, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out);
   });
+  if (detect) physics::mark_near_surface(fluid_, fluid_cells_, fs, surface_, rate_scratch_.V);  // V: dead after the sweep
   const auto t2 = Clock::now();
   reduce_body_loads(t);
   timers_.walls += std::chrono::duration<double>(t1 - t0).count();
@@ -281,15 +285,14 @@ void Simulation<D>::step() {
     throw RunError(o.str());
   }
   auto t0 = Clock::now();
-  return_x0();  // lent to surface().grad_C by detect_surface()
+  return_scratch();  // lent to surface().grad_C by the last step or detect_surface()
   rebuild_neighbours();
   timers_.neighbours += seconds_since(t0);
 
   const Index N = fluid_.n_local;
   compute_rates(t_, drho_, du_);  // F^n
   t0 = Clock::now();
-  x0_ = fluid_.x;
-  u0_ = fluid_.u;
+  u0_ = fluid_.u;  // x^n is not kept: the corrector forms it as x^{n+1/2} - dt/2 u^n (memory per particle, issue 8)
   rho0_ = fluid_.rho;
   const Real half = 0.5 * dt_;
   bodies0_ = bodies_;
@@ -297,18 +300,22 @@ void Simulation<D>::step() {
     bodies_[k].advance(bodies0_[k], bodies0_[k], half);
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {  // predictor: phi^{n+1/2} = phi^n + dt/2 F^n
-    fluid_.x[a] = x0_[a] + half * u0_[a];
+    fluid_.x[a] += half * u0_[a];
     fluid_.u[a] = u0_[a] + half * du_[a];
     fluid_.rho[a] = rho0_[a] + half * drho_[a];
   }
   update_eos();
   timers_.update += seconds_since(t0);
 
-  compute_rates(t_ + half, drho_, du_);  // F^{n+1/2} (over F^n, used up by the predictor)
+  // F^{n+1/2} (over F^n, used up by the predictor); with shifting the same sweep classifies the free surface at
+  // phi^{n+1/2}, grad C in vec_scratch_ (the reordering is done)
+  const bool shifting = spec_.shifting.model != "none" && D >= 2;
+  if (shifting) borrow_scratch_for_grad_C();
+  compute_rates(t_ + half, drho_, du_, shifting);
   t0 = Clock::now();
 #pragma omp parallel for schedule(static)
-  for (Index a = 0; a < N; ++a) {  // corrector: phi^{n+1} = phi^n + dt F^{n+1/2}
-    fluid_.x[a] = x0_[a] + dt_ * fluid_.u[a];
+  for (Index a = 0; a < N; ++a) {  // corrector: phi^{n+1} = phi^n + dt F^{n+1/2}, x^n = x^{n+1/2} - dt/2 u^n
+    fluid_.x[a] = (fluid_.x[a] - half * u0_[a]) + dt_ * fluid_.u[a];
     fluid_.u[a] = u0_[a] + dt_ * du_[a];
     fluid_.rho[a] = rho0_[a] + dt_ * drho_[a];
   }
@@ -339,47 +346,49 @@ void Simulation<D>::step() {
   }
 }
 
-// Memory per particle (issue 8): grad C borrows phi^n's buffer x0_, dead from the corrector to the next
-// step's copy (the shifting turns it into the shifts in place); a step takes it back before it reorders.
+// Memory per particle (issue 8): grad C borrows the reordering's scratch vec_scratch_ from the corrector's sweep
+// (the shifting turns it into the shifts in place); a step takes it back before it reorders.
 template <int D>
-void Simulation<D>::borrow_x0_for_grad_C() {
-  if (surface_.grad_C.empty()) surface_.grad_C.swap(x0_);
+void Simulation<D>::borrow_scratch_for_grad_C() {
+  if (surface_.grad_C.empty()) surface_.grad_C.swap(vec_scratch_);
 }
 template <int D>
-void Simulation<D>::return_x0() {
-  if (x0_.empty()) x0_.swap(surface_.grad_C);
+void Simulation<D>::return_scratch() {
+  if (vec_scratch_.empty()) vec_scratch_.swap(surface_.grad_C);
 }
 
 template <int D>
 void Simulation<D>::detect_surface() {
-  return_x0();           // the reordering's scratch
+  return_scratch();           // the reordering's scratch
   rebuild_neighbours();  // a stable re-sort: the identity when called between steps, needed before the first
-  borrow_x0_for_grad_C();  // surface().grad_C stays valid until the next step
+  borrow_scratch_for_grad_C();  // surface().grad_C stays valid until the next step
   classify_surface();
 }
 
 template <int D>
+physics::FreeSurfaceParams Simulation<D>::surface_params() const {
+  return {spec_.free_surface.div_r_threshold, spec_.free_surface.lambda_threshold, spec_.free_surface.splash_lambda,
+          spec_.free_surface.vicinity_over_h * h_};
+}
+
+template <int D>
 void Simulation<D>::classify_surface() {
-  if constexpr (D >= 2) {
-    const physics::FreeSurfaceParams prm{spec_.free_surface.div_r_threshold, spec_.free_surface.lambda_threshold,
-                                         spec_.free_surface.splash_lambda, spec_.free_surface.vicinity_over_h * h_};
-    physics::detect_free_surface(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, surface_, rate_scratch_.V);  // V: rebuilt by the next rate sweep
-  }
+  if constexpr (D >= 2)  // V: rebuilt by the next rate sweep
+    physics::detect_free_surface(fluid_, walls_, fluid_cells_, wall_cells_, W_, surface_params(), surface_, rate_scratch_.V);
 }
 
 template <int D>
 void Simulation<D>::apply_shifting() {
   // The cell lists of this step are still valid: particles moved less than the cells' skin (simulation.hpp).
   if constexpr (D >= 2) {
-    // phi^n is dead after the corrector: grad C is computed in x0_'s buffer, turned into the shifts in place
-    // by step 1, and handed back to x0_; u0_, rho0_ are the other scratch (memory per particle, issue 8)
-    borrow_x0_for_grad_C();
-    classify_surface();
+    // The classes, normals and grad C of the corrector's sweep (at phi^{n+1/2}, DualSPHysics' practice: its
+    // shifting sums come from the corrector's interaction); grad C, in vec_scratch_'s buffer, is turned into the shifts
+    // in place by step 1 and handed back to vec_scratch_; u0_, rho0_ are the other scratch (memory per particle, issue 8)
     const physics::ShiftingParams prm{spec_.shifting.coefficient, spec_.shifting.velocity == "local",
                                       spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent",
                                       spec_.phases[0].rho0};
     last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, surface_.grad_C, u0_, rho0_);
-    return_x0();
+    return_scratch();
     if (prm.mass_consistent) update_eos();
   }
 }

@@ -66,6 +66,7 @@ class Simulation {
   //! The free-surface classes and normals of the last shifting pass (empty when shifting is off), in the
   //! current particle order; detect_surface() re-sorts the particles by cell and recomputes them for the
   //! current positions, grad_C included (after a step grad_C is empty: its buffer is the shifting's scratch).
+  //! A step classifies in its corrector's rate sweep, at phi^{n+1/2} (simulation.cpp).
   const physics::SurfaceField<D>& surface() const { return surface_; }
   void detect_surface();
   //! Largest shift |delta r| of the last step [m] (0 when shifting is off).
@@ -78,16 +79,19 @@ class Simulation {
  private:
   void rebuild_neighbours();
   void update_eos();
-  void compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du);
+  //! The rates at time t; with `detect` the same sweep classifies the free surface into surface_ (grad C into
+  //! surface_.grad_C, which must be a buffer of its own: borrow_scratch_for_grad_C).
+  void compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du, bool detect = false);
   void place_body_dummies();
   void reduce_body_loads(Real t);
   void check_health(const char* where) const;
   //! "" or a message naming the first body dummy closer than dx/2 to a dummy of a wall or another body.
   std::string body_wall_overlap() const;
   void apply_shifting();
-  void borrow_x0_for_grad_C();
-  void return_x0();
+  void borrow_scratch_for_grad_C();
+  void return_scratch();
   void classify_surface();
+  physics::FreeSurfaceParams surface_params() const;
 
   run::CaseSpec spec_;
   bool per_phase_dummy_;  //!< numerics.dummy_pressure == "per_phase", decided once
@@ -109,11 +113,12 @@ class Simulation {
   bool walls_sorted_ = false;
   Real t_ = 0, dt_ = 0;
   long step_ = 0;
-  // Memory per particle is a target (issue 8): x0_, u0_, rho0_ hold phi^n only from the copy after the first
-  // rate evaluation to the corrector; before (the reordering) and after (the shifting) they are the scratch
-  // of those passes. One set of rates serves both stages (F^n is dead once the predictor has used it).
+  // Memory per particle is a target (issue 8): u0_, rho0_ hold u^n, rho^n only from the copy after the first
+  // rate evaluation to the corrector (x^n is not kept: the corrector forms it from x^{n+1/2}); before (the
+  // reordering) and after (the shifting) they are the scratch of those passes, and vec_scratch_ is that of the
+  // reordering and grad C. One set of rates serves both stages (F^n is dead once the predictor has used it).
   std::vector<Real> rho0_, drho_;
-  std::vector<Vec<D>> x0_, u0_, du_;
+  std::vector<Vec<D>> vec_scratch_, u0_, du_;
   // the walls' own (small) scratch: through a shared one, fluid-sized buffers moved into the wall arrays
   std::vector<Vec<D>> wall_scratch_vec_;
   std::vector<Real> wall_scratch_real_;

@@ -98,11 +98,24 @@ int main(int argc, char** argv) {
       // a repository script (e.g. scripts/validate) instead of slamsph, with environment settings NAME=VALUE
       const std::string script = r.string("script", "");
       const auto env = r.strings("env", {}, {});
+      // before the command: in the scenario folder's FILE, the first FROM becomes TO (e.g. another solver hash)
+      const auto rewrite = r.strings("rewrite", {}, {});
       r.finish();
+      if (!rewrite.empty() && rewrite.size() != 3)
+        throw sph::InputError("scenario \"" + name + "\": rewrite must be [FILE, FROM, TO]");
       const fs::path dir = fs::absolute(fs::path(args.out)) / folder;
       if (!started.count(folder)) fs::remove_all(dir);
       started.insert(folder);
       fs::create_directories(dir);
+      if (!rewrite.empty()) {
+        const fs::path file = dir / rewrite[0];
+        std::string text = slurp(file);
+        const std::size_t at = text.find(rewrite[1]);
+        if (at == std::string::npos)
+          throw sph::InputError("scenario \"" + name + "\": " + file.string() + " does not contain \"" + rewrite[1] + "\"");
+        text.replace(at, rewrite[1].size(), rewrite[2]);
+        std::ofstream(file) << text;
+      }
       std::string cmd = "cd " + quote(root.string()) + " && env";
       for (const auto& e : env) cmd += " " + quote(e);
       cmd += " " + quote(script.empty() ? exe.string() : script);

@@ -21,9 +21,11 @@ set ylabel "mean air pressure between the dents [kPa]"
 plot for [k=1:words(pts)] dir.'/bubble_'.word(pts, k).'.dat' u ($1*1e3):($3/1e3) w lp ls k t word(pts, k) noenhanced
 # field pictures of the base point (particles coloured by pressure; dummies grey)
 unset title
-lc_x = real(system("awk -F, '$1==\"left_corner\" {print $2}' ".dir."/points_base.csv"))
-rc_x = real(system("awk -F, '$1==\"right_corner\" {print $2}' ".dir."/points_base.csv"))
-pv_y = real(system("awk -F, '$1==\"pivot\" {print $3}' ".dir."/points_base.csv"))
+# (points_base.csv comes with the base point's fields; a collect without the base point has neither)
+point_of(name, col) = real(system("f=".dir."/points_base.csv; [ -f $f ] && awk -F, '$1==\"".name."\" {print $".col."}' $f || echo 0"))
+lc_x = point_of("left_corner", 2)
+rc_x = point_of("right_corner", 2)
+pv_y = point_of("pivot", 3)
 set terminal pdfcairo enhanced color font "Helvetica,9" size 6.5in,2.6in linewidth 1.5
 set palette defined (0 "#313695", 0.25 "#74add1", 0.5 "#ffffbf", 0.75 "#f46d43", 1 "#a50026")
 set size ratio -1

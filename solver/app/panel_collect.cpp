@@ -92,8 +92,9 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
          << "# point U[m/s] deadrise[deg] t_contact t_right_dent t_left_corner v_contact V_bubble_max p_bubble_max\n";
   peaks << "# slamsph panel-study " << base.id << ", tier " << s.tier << ", git " << kGitSha
         << "\n# per point and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa]"
-           " (RMS of p minus its box average over " << s.noise_width << " s, after first contact)\n"
-        << "# point probe peak t_peak impulse rise fwhm noise\n";
+           " (RMS of p minus its box average over " << s.noise_width << " s, after first contact),"
+           " peak of that box average [Pa] (a single sample's peak at one probe is sensitive: this one less so)\n"
+        << "# point probe peak t_peak impulse rise fwhm noise peak_box\n";
   for (const PanelPoint& p : s.points) {
     PointResult r;
     const fs::path dir = s.run_dir(out, p);
@@ -138,8 +139,10 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
       const validate::Window w{r.t_contact - 1e-3, 1e9};
       r.pulse[name] = validate::pulse(c, w);
       r.noise[name] = validate::noise_rms(c, r.t_contact, s.noise_width);
+      double peak_box, t_box;
+      validate::peak(validate::box_average(c, s.noise_width), w, peak_box, t_box);
       peaks << p.name << " " << name << " " << r.pulse[name].peak << " " << r.pulse[name].x_peak << " " << r.pulse[name].impulse << " "
-            << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << "\n";
+            << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << " " << peak_box << "\n";
       curves.push_back(c);
       ser << " p_" << name << "[Pa]";
     }

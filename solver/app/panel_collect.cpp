@@ -100,7 +100,7 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
     const fs::path dir = s.run_dir(out, p);
     const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
     r.status = run::cached_run_status(dir.string(), io::fnv1a_hex(run::resolved_text(spec)));
-    validate::mark_used(dir.string());
+    if (fs::is_directory(dir)) validate::mark_used(dir.string());  // (a point not run gets no empty folder)
     log.holds(p.name + ": run completed", r.status == "completed",
               "every study point must have run to completion with the current configuration (run.json in " + dir.string() + ": " +
                   (r.status.empty() ? std::string("none") : r.status) + ")");

@@ -213,8 +213,8 @@ void mark_near_surface(const Fluid<D>& f, const CellList<D>& fluid_cells, const 
 }
 
 //! Classifies the heavy-phase (phase 0) particles of `f` (sorted by `fluid_cells`) in a sweep of its own.
-//! The time step does not call it: the corrector's rate sweep does the same sums (riemann_sph.hpp); the
-//! output and the studies do.
+//! The time step does not call it: its first rate sweep does the same sums (riemann_sph.hpp); the output and
+//! the studies do.
 template <int D>
 void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells, const CellList<D>& wall_cells,
                          const kernels::Gaussian<D>& W, const FreeSurfaceParams& prm, SurfaceField<D>& out,

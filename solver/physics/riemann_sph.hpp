@@ -32,14 +32,44 @@ struct RateScratch {
   std::vector<Real> V, sqrt_rho, sqrt_rho_w;
 };
 
+//! The divergence of the heavy phase's shifts (mass-consistent density after the shift, shifting.hpp), formed by
+//! the corrector's sweep from the neighbours it has gathered: for a heavy-phase (phase 0) particle a,
+//!   div(delta r)_a = sum_b V_b (delta r_b - delta r_a) . grad_a W_ab over heavy-phase fluid neighbours (+ walls,
+//!   delta r = 0), V_b = m_b / rho0 (reference volumes: with m_b / rho_b a particle whose density had fallen
+//!   weighed more and pulled its neighbours down in turn, a runaway to negative densities); light phases: 0.
+//! The pairs are those of this evaluation (phi^{n+1/2}), half a step before the shift is applied.
+struct ShiftDivergence {
+  const Real* dr = nullptr;  //!< the heavy shifts, packed: component d of b at [D b + d] (light phases: 0) [m]
+  Real inv_rho0 = 1e-3;      //!< 1 / reference density of the heavy phase [m^3/kg]
+  Real* div = nullptr;       //!< out: div(delta r) per owned particle [-]
+};
+
+//! sum_b heavy(b) V_b (delta r_b - delta r_a) . F_k r_ab over the fluid pairs of `nb` (V_b = m_b inv_rho0).
+//! `heavy` should capture by value (see add_surface_sums).
+template <int D, class Heavy>
+Real shift_divergence(const PairBuffer<D>& nb, const ShiftDivergence& sd, const Real* m_f, const Vec<D>& dr_a, Heavy&& heavy) {
+  const Index* bf = nb.b.data();
+  const Real* F = nb.F.data();
+  const Real* dr = sd.dr;
+  Real div = 0.0;
+#pragma omp simd reduction(+ : div)
+  for (int k = 0; k < nb.n; ++k) {
+    const std::size_t b = static_cast<std::size_t>(bf[k]);
+    Real dd = 0.0;
+    for (int d = 0; d < D; ++d) dd += (dr[D * b + static_cast<std::size_t>(d)] - dr_a[d]) * nb.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+    div += heavy(k) * m_f[b] * F[k] * dd;
+  }
+  return div * sd.inv_rho0;
+}
+
 //! `solver` serves fluid-fluid pairs, `wall_solver` fluid-wall pairs (numerics.wall_riemann). numerics.u_star_dp:
 //! `well_balanced` removes rho~ g . (r_b - r_a) from p_L - p_R in u* ("hydrostatic"); `grad_p` (the renormalised
 //! gradient of every fluid particle, pressure_gradient.hpp, or nullptr) removes (grad_p_a + grad_p_b)/2 . (r_b - r_a)
 //! in fluid pairs and grad_p_a . (r_b - r_a) in wall pairs ("renormalised": the dummies have no gradient).
-//! With `detect` (the corrector's evaluation when shifting is on) the sweep also classifies the heavy phase
-//! into `surface` (free_surface.hpp) from the neighbours it has gathered: grad C and M over the heavy-phase
-//! fluid neighbours and the walls, at the positions of this evaluation (as DualSPHysics forms its shifting
-//! sums in the corrector's interaction); mark_near_surface is the caller's (it needs every class first).
+//! With `detect` (the step's first evaluation, at phi^n, when shifting is on) the sweep also classifies the heavy
+//! phase into `surface` (free_surface.hpp) from the neighbours it has gathered: grad C and M over the heavy-phase
+//! fluid neighbours and the walls, at the positions of this evaluation; mark_near_surface is the caller's (it needs every class first).
+//! With `shift_div` the sweep also forms div(delta r) (ShiftDivergence above).
 template <int D, class Solver, class WallSolver>
 void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells,
                        const CellList<D>& wall_cells, const std::vector<eos::Tait>& eos,
@@ -47,7 +77,7 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
                        std::vector<Real>& drho, std::vector<Vec<D>>& du, const std::vector<Vec<D>>& body_centres,
                        std::vector<Vec<D>>& body_force, std::vector<Angular<D>>& body_torque, bool well_balanced,
                        const Vec<D>* grad_p, RateScratch& scratch, const FreeSurfaceParams* detect = nullptr,
-                       SurfaceField<D>* surface = nullptr) {
+                       SurfaceField<D>* surface = nullptr, const ShiftDivergence* shift_div = nullptr) {
   const std::size_t n_bodies = body_centres.size();
   const Real h = W.h();
   const Real r2_max = W.support_radius2();
@@ -157,6 +187,16 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
         add_surface_sums(nb, [V_k](int k) { return V_k[k]; }, S);
       else if (classify)
         add_surface_sums(nb, [V_k, phase_f, bf](int k) { return phase_f[bf[k]] == 0 ? V_k[k] : Real(0); }, S);
+      const bool diverge = shift_div != nullptr && f.phase[a] == 0;
+      Vec<D> dr_a = Vec<D>::Zero();
+      Real div_dr = 0.0;
+      if (diverge) {
+        for (int d = 0; d < D; ++d) dr_a[d] = shift_div->dr[D * static_cast<std::size_t>(a) + static_cast<std::size_t>(d)];
+        if (n_phases == 1)
+          div_dr = shift_divergence(nb, *shift_div, m_f, dr_a, [](int) { return Real(1); });
+        else
+          div_dr = shift_divergence(nb, *shift_div, m_f, dr_a, [phase_f, bf](int k) { return phase_f[bf[k]] == 0 ? Real(1) : Real(0); });
+      }
       for (std::size_t j = static_cast<std::size_t>(a) * n_bodies, e = j + n_bodies; j < e; ++j) {
         body_force[j].setZero();
         body_torque[j] = angular_zero<D>();
@@ -201,6 +241,20 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
         }
       }
       if (classify && w.size() > 0) add_surface_sums(wn, [V_w](int) { return V_w; }, S);
+      if (diverge) {  // the walls' shifts are 0: - sum_w V_w delta r_a . grad_a W_aw
+        Real dw = 0.0;
+        const Real* F_w = wn.F.data();
+        const int n_w = w.size() > 0 ? wn.n : 0;
+#pragma omp simd reduction(+ : dw)
+        for (int k = 0; k < n_w; ++k) {
+          Real dd = 0.0;
+          for (int d = 0; d < D; ++d) dd += dr_a[d] * wn.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
+          dw += F_w[k] * dd;
+        }
+        shift_div->div[a] = div_dr - V_w * dw;
+      } else if (shift_div != nullptr) {
+        shift_div->div[a] = 0.0;
+      }
       if constexpr (D >= 2) {
         if (classify)
           classify_particle(static_cast<std::size_t>(a), S, nb, [&](int k) { return phase_f[bf[k]] == 0; }, *detect, h, *surface);

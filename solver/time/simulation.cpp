@@ -211,7 +211,8 @@ void Simulation<D>::reduce_body_loads(Real t) {
 }
 
 template <int D>
-void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du, bool detect) {
+void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du, bool detect,
+                                  const physics::ShiftDivergence* shift_div) {
   const auto t0 = Clock::now();
   walls_.set_time(t);
   place_body_dummies();
@@ -240,10 +241,10 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   riemann::visit(spec_.numerics.riemann, [&](const auto& solver) {
     if (spec_.numerics.wall_riemann == "pvrs")
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, riemann::Pvrs{}, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out, shift_div);
     else
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, solver, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out, shift_div);
   });
   if (detect) physics::mark_near_surface(fluid_, fluid_cells_, fs, surface_, rate_scratch_.V);  // V: dead after the sweep
   const auto t2 = Clock::now();
@@ -290,7 +291,16 @@ void Simulation<D>::step() {
   timers_.neighbours += seconds_since(t0);
 
   const Index N = fluid_.n_local;
-  compute_rates(t_, drho_, du_);  // F^n
+  // F^n; with shifting the same sweep classifies the free surface at phi^n (grad C in vec_scratch_: the reordering
+  // is done), and the heavy phase's shifts are formed from it at once (in grad C's buffer)
+  const bool shifting = spec_.shifting.model != "none" && D >= 2;
+  if (shifting) borrow_scratch_for_grad_C();
+  compute_rates(t_, drho_, du_, shifting);
+  if (shifting) {
+    t0 = Clock::now();
+    form_heavy_shifts();
+    timers_.shifting += seconds_since(t0);
+  }
   t0 = Clock::now();
   u0_ = fluid_.u;  // x^n is not kept: the corrector forms it as x^{n+1/2} - dt/2 u^n (memory per particle, issue 8)
   rho0_ = fluid_.rho;
@@ -307,11 +317,11 @@ void Simulation<D>::step() {
   update_eos();
   timers_.update += seconds_since(t0);
 
-  // F^{n+1/2} (over F^n, used up by the predictor); with shifting the same sweep classifies the free surface at
-  // phi^{n+1/2}, grad C in vec_scratch_ (the reordering is done)
-  const bool shifting = spec_.shifting.model != "none" && D >= 2;
-  if (shifting) borrow_scratch_for_grad_C();
-  compute_rates(t_ + half, drho_, du_, shifting);
+  // F^{n+1/2} (over F^n, used up by the predictor); with the mass-consistent shifting the same sweep forms the
+  // divergence of the heavy shifts (into div_shift_)
+  const physics::ShiftDivergence sd{surface_.grad_C.empty() ? nullptr : surface_.grad_C[0].data(),
+                                    1.0 / spec_.phases[0].rho0, div_shift_.data()};
+  compute_rates(t_ + half, drho_, du_, false, shifting && shifting_params().mass_consistent ? &sd : nullptr);
   t0 = Clock::now();
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {  // corrector: phi^{n+1} = phi^n + dt F^{n+1/2}, x^n = x^{n+1/2} - dt/2 u^n
@@ -338,7 +348,7 @@ void Simulation<D>::step() {
       throw RunError(o.str());
     }
   }
-  if (spec_.shifting.model != "none") {
+  if (shifting) {
     t0 = Clock::now();
     apply_shifting();
     timers_.shifting += seconds_since(t0);
@@ -346,8 +356,9 @@ void Simulation<D>::step() {
   }
 }
 
-// Memory per particle (issue 8): grad C borrows the reordering's scratch vec_scratch_ from the corrector's sweep
-// (the shifting turns it into the shifts in place); a step takes it back before it reorders.
+// Memory per particle (issue 8): grad C borrows the reordering's scratch vec_scratch_ for the first rate sweep
+// (the shifting turns it into the shifts in place), and div(delta r) the buffer of the classification's div r
+// (form_heavy_shifts); a step takes both back before it reorders.
 template <int D>
 void Simulation<D>::borrow_scratch_for_grad_C() {
   if (surface_.grad_C.empty()) surface_.grad_C.swap(vec_scratch_);
@@ -355,6 +366,7 @@ void Simulation<D>::borrow_scratch_for_grad_C() {
 template <int D>
 void Simulation<D>::return_scratch() {
   if (vec_scratch_.empty()) vec_scratch_.swap(surface_.grad_C);
+  if (surface_.div_r.empty()) surface_.div_r.swap(div_shift_);
 }
 
 template <int D>
@@ -378,16 +390,29 @@ void Simulation<D>::classify_surface() {
 }
 
 template <int D>
+physics::ShiftingParams Simulation<D>::shifting_params() const {
+  return {spec_.shifting.coefficient, spec_.shifting.velocity == "local", spec_.shifting.max_shift_over_dx * spec_.run.dx,
+          spec_.shifting.density == "mass_consistent", spec_.phases[0].rho0};
+}
+
+template <int D>
+void Simulation<D>::form_heavy_shifts() {
+  // The classes, normals and grad C of the first rate sweep (at phi^n), with u^n: grad C, in vec_scratch_'s buffer,
+  // becomes the heavy phase's shifts in place; the classification's div r buffer becomes that of div(delta r)
+  // (the corrector's sweep fills it): surface().div_r is empty after a step (memory per particle, issue 8)
+  if constexpr (D >= 2) {
+    physics::heavy_shifts(fluid_, shifting_params(), h_, dt_, surface_, surface_.grad_C);
+    div_shift_.swap(surface_.div_r);
+    div_shift_.resize(fluid_.x.size());
+  }
+}
+
+template <int D>
 void Simulation<D>::apply_shifting() {
   // The cell lists of this step are still valid: particles moved less than the cells' skin (simulation.hpp).
   if constexpr (D >= 2) {
-    // The classes, normals and grad C of the corrector's sweep (at phi^{n+1/2}, DualSPHysics' practice: its
-    // shifting sums come from the corrector's interaction); grad C, in vec_scratch_'s buffer, is turned into the shifts
-    // in place by step 1 and handed back to vec_scratch_; u0_, rho0_ are the other scratch (memory per particle, issue 8)
-    const physics::ShiftingParams prm{spec_.shifting.coefficient, spec_.shifting.velocity == "local",
-                                      spec_.shifting.max_shift_over_dx * spec_.run.dx, spec_.shifting.density == "mass_consistent",
-                                      spec_.phases[0].rho0};
-    last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_, surface_.grad_C, u0_, rho0_);
+    const physics::ShiftingParams prm = shifting_params();
+    last_shift_ = physics::shift_particles(fluid_, walls_, fluid_cells_, wall_cells_, W_, prm, dt_, surface_.grad_C, div_shift_);
     return_scratch();
     if (prm.mass_consistent) update_eos();
   }

@@ -17,6 +17,7 @@
 #include "particles/particles.hpp"
 #include "physics/free_surface.hpp"
 #include "physics/riemann_sph.hpp"
+#include "physics/shifting.hpp"
 #include "run/case_spec.hpp"
 
 namespace sph {
@@ -66,7 +67,7 @@ class Simulation {
   //! The free-surface classes and normals of the last shifting pass (empty when shifting is off), in the
   //! current particle order; detect_surface() re-sorts the particles by cell and recomputes them for the
   //! current positions, grad_C included (after a step grad_C is empty: its buffer is the shifting's scratch).
-  //! A step classifies in its corrector's rate sweep, at phi^{n+1/2} (simulation.cpp).
+  //! A step classifies in its first rate sweep, at phi^n (simulation.cpp); after a step div_r is empty too.
   const physics::SurfaceField<D>& surface() const { return surface_; }
   void detect_surface();
   //! Largest shift |delta r| of the last step [m] (0 when shifting is off).
@@ -81,12 +82,16 @@ class Simulation {
   void update_eos();
   //! The rates at time t; with `detect` the same sweep classifies the free surface into surface_ (grad C into
   //! surface_.grad_C, which must be a buffer of its own: borrow_scratch_for_grad_C).
-  void compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du, bool detect = false);
+  //! With `shift_div` (the corrector's sweep, mass-consistent shifting) it also forms div(delta r) (riemann_sph.hpp).
+  void compute_rates(Real t, std::vector<Real>& drho, std::vector<Vec<D>>& du, bool detect = false,
+                     const physics::ShiftDivergence* shift_div = nullptr);
   void place_body_dummies();
   void reduce_body_loads(Real t);
   void check_health(const char* where) const;
   //! "" or a message naming the first body dummy closer than dx/2 to a dummy of a wall or another body.
   std::string body_wall_overlap() const;
+  physics::ShiftingParams shifting_params() const;
+  void form_heavy_shifts();
   void apply_shifting();
   void borrow_scratch_for_grad_C();
   void return_scratch();
@@ -114,9 +119,8 @@ class Simulation {
   Real t_ = 0, dt_ = 0;
   long step_ = 0;
   // Memory per particle is a target (issue 8): u0_, rho0_ hold u^n, rho^n only from the copy after the first
-  // rate evaluation to the corrector (x^n is not kept: the corrector forms it from x^{n+1/2}); before (the
-  // reordering) and after (the shifting) they are the scratch of those passes, and vec_scratch_ is that of the
-  // reordering and grad C. One set of rates serves both stages (F^n is dead once the predictor has used it).
+  // rate evaluation to the corrector (x^n is not kept: the corrector forms it from x^{n+1/2}); before, they are
+  // the scratch of the reordering, and vec_scratch_ is that of the reordering and of grad C (then the shifts). One set of rates serves both stages (F^n is dead once the predictor has used it).
   std::vector<Real> rho0_, drho_;
   std::vector<Vec<D>> vec_scratch_, u0_, du_;
   // the walls' own (small) scratch: through a shared one, fluid-sized buffers moved into the wall arrays
@@ -125,6 +129,7 @@ class Simulation {
   std::vector<int> wall_scratch_int_;
   std::vector<Index> wall_scratch_index_;
   physics::SurfaceField<D> surface_;
+  std::vector<Real> div_shift_;  //!< div(delta r) of the step's heavy shifts (the buffer of surface_.div_r, form_heavy_shifts)
   Real last_shift_ = 0;
   StepTimers timers_;
 };

@@ -1,5 +1,5 @@
 //! \file test_surface_in_rates.cpp
-//! \brief The time step classifies the free surface inside its corrector's rate sweep
+//! \brief The time step classifies the free surface inside its first rate sweep
 //! (riemann_sph_rates with `detect`, solver/physics/riemann_sph.hpp) instead of in a sweep of its own
 //! (detect_free_surface, free_surface.hpp). Both must give the same classes, normals and grad C for the
 //! same particles: checked on a jittered water block with a free top and right side over a floor and

@@ -49,15 +49,16 @@ void renormalised_pressure_gradient(const Fluid<D>& f, const CellList<D>& fluid_
     for (Index a = 0; a < f.n_local; ++a) {
       const Real p_a = p_f[a];
       Real b00 = 0, b01 = 0, b02 = 0, b11 = 0, b12 = 0, b22 = 0, g0 = 0, g1 = 0, g2 = 0;
-      // the symmetric B and G as scalars (the loop vectorises); unused components stay 0
-      auto sweep = [&](const Real* p_b, const Real* V_b, std::size_t stride, std::size_t off) {
+      // the symmetric B and G as scalars (the loop vectorises); unused components stay 0; `volume` captures by
+      // value (see add_surface_sums) and is a type of its own per neighbour set: no per-pair test
+      auto sweep = [&](const Real* p_b, auto&& volume, std::size_t stride, std::size_t off) {
         const Index* bf = nb.b.data();
         const Real *F = nb.F.data(), *rx = nb.r_ab[0].data(), *ry = nb.r_ab[D >= 2 ? 1 : 0].data(),
                    *rz = nb.r_ab[D >= 3 ? 2 : 0].data();
 #pragma omp simd reduction(+ : b00, b01, b02, b11, b12, b22, g0, g1, g2)
         for (int k = 0; k < nb.n; ++k) {
           const std::size_t b = static_cast<std::size_t>(bf[k]);
-          const Real FV = F[k] * (V_b ? V_b[b] : V_w), dpFV = (p_b[b * stride + off] - p_a) * FV;
+          const Real FV = F[k] * volume(b), dpFV = (p_b[b * stride + off] - p_a) * FV;
           b00 -= FV * rx[k] * rx[k];
           g0 += dpFV * rx[k];
           if constexpr (D >= 2) {
@@ -75,11 +76,11 @@ void renormalised_pressure_gradient(const Fluid<D>& f, const CellList<D>& fluid_
       };
       nb.gather(fluid_cells, f.x, f.x[a], r2_max);
       nb.kernel(W, false);
-      sweep(p_f, V_f, 1, 0);
+      sweep(p_f, [V_f](std::size_t b) { return V_f[b]; }, 1, 0);
       if (w.size() > 0) {
         nb.gather(wall_cells, w.x, f.x[a], r2_max);
         nb.kernel(W, false);
-        sweep(w.p_k.data(), nullptr, static_cast<std::size_t>(n_phases), static_cast<std::size_t>(f.phase[a]));
+        sweep(w.p_k.data(), [V_w](std::size_t) { return V_w; }, static_cast<std::size_t>(n_phases), static_cast<std::size_t>(f.phase[a]));
       }
       const Real bs[3][3] = {{b00, b01, b02}, {b01, b11, b12}, {b02, b12, b22}}, gs[3] = {g0, g1, g2};
       Mat<D> B;

@@ -383,7 +383,7 @@ std::string resumable_checkpoint(const std::string& dir, const std::string& hash
   if (k == std::string::npos) return "";
   if (j.find("\"solver_hash\": \"" + std::string(kSolverHash) + "\"") == std::string::npos) {
     // a continuation by other numerics would be a run of two codes, bit-identical to neither
-    std::cout << "the interrupted run in " << dir << " was made by other solver code (run.json has not solver_hash "
+    std::cout << "the interrupted run in " << dir << " was made by other solver code (its run.json lacks this build's solver_hash "
               << kSolverHash << "): starting it again" << std::endl;
     return "";
   }

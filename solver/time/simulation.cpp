@@ -371,8 +371,8 @@ void Simulation<D>::return_scratch() {
 
 template <int D>
 void Simulation<D>::detect_surface() {
-  return_scratch();           // the reordering's scratch
-  rebuild_neighbours();  // a stable re-sort: the identity when called between steps, needed before the first
+  return_scratch();             // the reordering's scratch
+  rebuild_neighbours();         // a stable re-sort: the identity when called between steps, needed before the first
   borrow_scratch_for_grad_C();  // surface().grad_C stays valid until the next step
   classify_surface();
 }

@@ -2,17 +2,26 @@
 //! \brief Adami et al. 2012 dummy-particle pressure, paper Eq. 9 (method.md §4):
 //!   p_d = [ sum_f p_f W_df + (g - a_d) . sum_f rho_f (r_d - r_f) W_df ] / sum_f W_df,
 //! summed over fluid particles of all phases (w.p, written to the snapshots); a dummy that sees no fluid
-//! gets p_d = 0 (unused). The pressure a phase-k particle meets at the dummy, w.p_k, is either the same
-//! p_d ("all_phases", method.md §4 as written) or Eq. 9 summed over phase-k fluid only ("per_phase",
-//! numerics.dummy_pressure [U]): near the water line a dummy above the water surface extrapolates the
-//! water's hydrostatic gradient to p_d ~ p_i - rho_w g dy, hundreds of pascals below the air pressure,
-//! and that suction pulls air particles into the side walls (verification/hydrostatic_tank,
-//! validation/dambreak_lobovsky2014_air). Its density and sound speed follow per interacting phase k
+//! gets p_d = 0 (unused). The pressure a phase-k particle meets at the dummy, w.p_k (numerics.dummy_pressure
+//! [U]), is one of
+//!   all_phases:    the same p_d (method.md §4 as written). Near the water line a dummy above the water surface
+//!                  extrapolates the water's hydrostatic gradient to p_d ~ p_i - rho_w g dy, hundreds of pascals
+//!                  below the air pressure, and that suction pulls air particles into the side walls
+//!                  (verification/hydrostatic_tank, validation/dambreak_lobovsky2014_air);
+//!   per_phase:     Eq. 9 summed over phase-k fluid only. Air trapped in the corner where the water surge meets
+//!                  a wall then meets only its own (low) pressure at the wall while the water drives it in:
+//!                  in the Lobovsky dam break with air an air particle crossed the right wall in 5 of 9 runs
+//!                  (CFL 0.19-0.25, two codes, session 11);
+//!   per_phase_max: per_phase for the heavy phase (0); a light phase meets the larger of its own value and p_d,
+//!                  so the suction above the water line stays away and trapped air is held back as hard as the
+//!                  water around it is (the same 9 runs' settings: no crossing in 4 of 4).
+//! Its density and sound speed follow per interacting phase k
 //! from the inverse EOS (Eq. 10) of phase k, with p_k clipped to that phase's floor (cut-off, and above
 //! vacuum -B); stored as w.p_k, w.rho_k, w.c_k (layout [d * n_phases + k]).
 #pragma once
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "eos/tait.hpp"
@@ -23,13 +32,21 @@
 
 namespace sph::physics {
 
+enum class DummyPressure { all_phases, per_phase, per_phase_max };
+
+//! The rule of a valid numerics.dummy_pressure value (case_spec.cpp checks the names).
+inline DummyPressure dummy_pressure_rule(const std::string& name) {
+  if (name == "all_phases") return DummyPressure::all_phases;
+  return name == "per_phase" ? DummyPressure::per_phase : DummyPressure::per_phase_max;
+}
+
 //! Lowest pressure a dummy may take for phase `eos` (its cut-off, and above vacuum -B).
 inline Real dummy_pressure_floor(const eos::Tait& eos) { return std::max(eos.p_min(), -0.999 * eos.B()); }
 
 template <int D>
 void wall_dummy_pressure(Walls<D>& w, const Fluid<D>& f, const CellList<D>& fluid_cells,
                          const kernels::Gaussian<D>& W, const Vec<D>& g, const std::vector<eos::Tait>& eos,
-                         bool per_phase) {
+                         DummyPressure rule) {
   const Real r2_max = W.support_radius() * W.support_radius();
   const std::size_t n_phases = eos.size();
   w.p_k.resize(static_cast<std::size_t>(w.size()) * n_phases);
@@ -59,8 +76,12 @@ void wall_dummy_pressure(Walls<D>& w, const Fluid<D>& f, const CellList<D>& flui
     w.p[d] = all_W > 0.0 ? all_num / all_W : 0.0;
     for (std::size_t k = 0; k < n_phases; ++k) {
       const std::size_t i = static_cast<std::size_t>(d) * n_phases + k;
-      const Real p_own = sum_W[k] > 0.0 ? (sum_pW[k] + sum_rho_r_g[k]) / sum_W[k] : w.p[d];
-      const Real p_d = std::max(per_phase ? p_own : w.p[d], dummy_pressure_floor(eos[k]));
+      Real p_k = w.p[d];
+      if (rule != DummyPressure::all_phases) {
+        p_k = sum_W[k] > 0.0 ? (sum_pW[k] + sum_rho_r_g[k]) / sum_W[k] : w.p[d];
+        if (rule == DummyPressure::per_phase_max && k > 0) p_k = std::max(p_k, w.p[d]);
+      }
+      const Real p_d = std::max(p_k, dummy_pressure_floor(eos[k]));
       const Real rho_d = eos[k].density(p_d);
       w.p_k[i] = p_d;
       w.rho_k[i] = rho_d;

@@ -54,7 +54,7 @@ std::string where(const Vec<D>& x) {
 template <int D>
 Simulation<D>::Simulation(const run::CaseSpec& spec, Scene<D> scene)
     : spec_(spec),
-      per_phase_dummy_(spec.numerics.dummy_pressure == "per_phase"),
+      dummy_rule_(physics::dummy_pressure_rule(spec.numerics.dummy_pressure)),
       well_balanced_(spec.numerics.u_star_dp == "hydrostatic"),
       renormalised_(spec.numerics.u_star_dp == "renormalised"),
       fluid_(std::move(scene.fluid)),
@@ -217,7 +217,7 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   walls_.set_time(t);
   place_body_dummies();
   const Vec<D> g = gravity(t);
-  if (walls_.size() > 0) physics::wall_dummy_pressure(walls_, fluid_, fluid_cells_, W_, g, eos_, per_phase_dummy_);
+  if (walls_.size() > 0) physics::wall_dummy_pressure(walls_, fluid_, fluid_cells_, W_, g, eos_, dummy_rule_);
   const auto t1 = Clock::now();
   drho.resize(fluid_.x.size());
   du.resize(fluid_.x.size());

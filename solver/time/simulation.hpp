@@ -99,7 +99,7 @@ class Simulation {
   physics::FreeSurfaceParams surface_params() const;
 
   run::CaseSpec spec_;
-  bool per_phase_dummy_;  //!< numerics.dummy_pressure == "per_phase", decided once
+  physics::DummyPressure dummy_rule_;  //!< numerics.dummy_pressure, decided once
   bool well_balanced_;    //!< numerics.u_star_dp == "hydrostatic", decided once
   bool renormalised_;     //!< numerics.u_star_dp == "renormalised", decided once
   Fluid<D> fluid_;

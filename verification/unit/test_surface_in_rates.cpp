@@ -72,7 +72,7 @@ Comparison compare(bool with_air) {
   const std::vector<sph::eos::Tait> eos{sph::eos::Tait(1000.0, 20.0, 7.0, true), sph::eos::Tait(1.0, 340.0, 1.4, true)};
   for (std::size_t a = 0; a < f.x.size(); ++a) eos[static_cast<std::size_t>(f.phase[a])].state(f.rho[a], f.p[a], f.c[a]);
   const Vec<2> g(0.0, -9.81);
-  sph::physics::wall_dummy_pressure(w, f, cells, W, g, eos, true);
+  sph::physics::wall_dummy_pressure(w, f, cells, W, g, eos, sph::physics::DummyPressure::per_phase);
   const sph::physics::FreeSurfaceParams prm{1.5, 0.75, 0.2, 3.0 * h};
 
   sph::physics::SurfaceField<2> own, fused;

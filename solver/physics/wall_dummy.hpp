@@ -12,9 +12,13 @@
 //!                  a wall then meets only its own (low) pressure at the wall while the water drives it in:
 //!                  in the Lobovsky dam break with air an air particle crossed the right wall in 5 of 9 runs
 //!                  (CFL 0.19-0.25, two codes, session 11);
-//!   per_phase_max: per_phase for the heavy phase (0); a light phase meets the larger of its own value and p_d,
-//!                  so the suction above the water line stays away and trapped air is held back as hard as the
-//!                  water around it is (the same 9 runs' settings: no crossing in 4 of 4).
+//!   per_phase_max: per_phase for the heavy phase (0); a light phase meets the larger of its own value and the
+//!                  mean pressure sum_f p_f W_df / sum_f W_df of all fluid neighbours (no hydrostatic or
+//!                  acceleration term: with the water's rho (g - a_d) . r_df of a decelerating body the air met
+//!                  too much), so the suction above the water line stays away and trapped air is held back as
+//!                  hard as the water around it pushes (the dam break: no crossing in 6 of 6 runs). It also
+//!                  pushes the air out of a closing gap: the flat plate's air reduction of the peak force fell
+//!                  from 41 % to 20 % (paper 45.8 %), so per_phase stays the default (README "Choices").
 //! Its density and sound speed follow per interacting phase k
 //! from the inverse EOS (Eq. 10) of phase k, with p_k clipped to that phase's floor (cut-off, and above
 //! vacuum -B); stored as w.p_k, w.rho_k, w.c_k (layout [d * n_phases + k]).
@@ -67,10 +71,11 @@ void wall_dummy_pressure(Walls<D>& w, const Fluid<D>& f, const CellList<D>& flui
       sum_pW[k] += f.p[b] * W_df;
       sum_rho_r_g[k] += f.rho[b] * W_df * g_rel.dot(r_df);
     });
-    Real all_W = 0.0, all_num = 0.0;
+    Real all_W = 0.0, all_num = 0.0, all_pW = 0.0;
     for (std::size_t k = 0; k < n_phases; ++k) {
       all_W += sum_W[k];
       all_num += sum_pW[k] + sum_rho_r_g[k];
+      all_pW += sum_pW[k];
     }
     w.kernel_sum[d] = all_W;
     w.p[d] = all_W > 0.0 ? all_num / all_W : 0.0;
@@ -79,7 +84,7 @@ void wall_dummy_pressure(Walls<D>& w, const Fluid<D>& f, const CellList<D>& flui
       Real p_k = w.p[d];
       if (rule != DummyPressure::all_phases) {
         p_k = sum_W[k] > 0.0 ? (sum_pW[k] + sum_rho_r_g[k]) / sum_W[k] : w.p[d];
-        if (rule == DummyPressure::per_phase_max && k > 0) p_k = std::max(p_k, w.p[d]);
+        if (rule == DummyPressure::per_phase_max && k > 0) p_k = std::max(p_k, all_W > 0.0 ? all_pW / all_W : 0.0);
       }
       const Real p_d = std::max(p_k, dummy_pressure_floor(eos[k]));
       const Real rho_d = eos[k].density(p_d);

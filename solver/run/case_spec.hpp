@@ -40,9 +40,10 @@ struct NumericsSpec {
   //! Pressure a fluid particle of phase k meets at a wall dummy [U] (physics/wall_dummy.hpp): "all_phases"
   //! (Eq. 9 summed over water and air, method.md §4), "per_phase" (Eq. 9 over phase-k fluid only: a dummy
   //! above the water line no longer extrapolates the water's hydrostatic gradient into the air) or
-  //! "per_phase_max" (per_phase, but a light phase meets at least the all-phase value: air trapped against a
-  //! wall under water impact is held back as the water pushes it).
-  std::string dummy_pressure = "per_phase_max";
+  //! "per_phase_max" (per_phase, but a light phase meets at least the mean pressure of all fluid neighbours:
+  //! air caught against a wall under the surge is held back as the water pushes it; it also drives the air out
+  //! of the flat plate's gap, README "Choices").
+  std::string dummy_pressure = "per_phase";
   Real cfl = 0.25;                  //!< paper Eq. 8
   eos::PressureCutoff pressure_cutoff = eos::PressureCutoff::both_phases;  //!< method.md §3.1 [U]
   Real dt_fixed = 0;                //!< > 0: fixed time step [s] (temporal-order studies); 0: Eq. 8

@@ -6,6 +6,9 @@
 //! beside a left wall, alone (the same neighbours in the same order: identical to the last bit) and under
 //! a jittered air layer (the rate sweep sees the air neighbours and drops them with a zero volume: equal to
 //! round-off). The classes must also be the expected ones: surface particles along the free top and side.
+//! The same sweep of the corrector forms the divergence of the water's shifts (ShiftDivergence, the mass-consistent
+//! density): checked against the sum written out over every water particle and dummy (brute force, no cell list)
+//! for a random shift field.
 #define BOOST_TEST_MODULE surface_in_rates
 #include "unit/test_support.hpp"
 
@@ -30,6 +33,7 @@ using sph::physics::SurfaceClass;
 struct Comparison {
   long particles = 0, class_mismatch = 0, surface = 0, surface_off_edge = 0;
   Real normal_err = 0, gradC_err = 0;
+  Real div_err = 0, div_max = 0;  //!< largest |div(delta r) of the sweep - brute force|, largest |div(delta r)|
 };
 
 //! Water block n x m (dx = 1 cm, positions jittered by +-0.2 dx), optionally air rows above it, a floor and a
@@ -89,7 +93,35 @@ Comparison compare(bool with_air) {
                                   std::vector<Vec<2>>{}, body_force, body_torque, true, static_cast<const Vec<2>*>(nullptr), rs, &prm, &fused);
   sph::physics::mark_near_surface(f, cells, prm, fused, rs.V);
 
+  // div(delta r) for a random water shift field (air: 0), as the corrector's sweep forms it, against brute force
+  std::vector<Vec<2>> dr(f.x.size(), Vec<2>::Zero());
+  for (std::size_t a = 0; a < f.x.size(); ++a)
+    if (f.phase[a] == 0) dr[a] = Vec<2>(U(rng), U(rng)) * (0.02 * dx);
+  std::vector<Real> div(f.x.size(), -1.0);
+  const sph::physics::ShiftDivergence sd{dr[0].data(), 1.0 / 1000.0, div.data()};
+  sph::physics::riemann_sph_rates(f, w, cells, wall_cells, eos, W, sph::riemann::PvrsLimited{0.03}, sph::riemann::Pvrs{}, g, drho, du,
+                                  std::vector<Vec<2>>{}, body_force, body_torque, true, static_cast<const Vec<2>*>(nullptr), rs, nullptr,
+                                  static_cast<sph::physics::SurfaceField<2>*>(nullptr), &sd);
   Comparison c;
+  for (std::size_t a = 0; a < f.x.size(); ++a) {
+    Real ref = 0.0;  // sum_b water V_b (dr_b - dr_a) . grad_a W_ab, V_b = m_b / rho0, minus sum_walls V_w dr_a . grad_a W_aw
+    if (f.phase[a] == 0) {
+      for (std::size_t b = 0; b < f.x.size(); ++b) {
+        const Vec<2> r_ab = f.x[a] - f.x[b];
+        const Real r2 = r_ab.squaredNorm();
+        if (b == a || f.phase[b] != 0 || r2 >= W.support_radius2()) continue;
+        ref += f.m[b] / 1000.0 * (dr[b] - dr[a]).dot(W.grad_factor_r2(r2) * r_ab);
+      }
+      for (std::size_t i = 0; i < static_cast<std::size_t>(w.size()); ++i) {
+        const Vec<2> r_aw = f.x[a] - w.x[i];
+        const Real r2 = r_aw.squaredNorm();
+        if (r2 < W.support_radius2()) ref -= w.volume * dr[a].dot(W.grad_factor_r2(r2) * r_aw);
+      }
+    }
+    c.div_err = std::max(c.div_err, std::fabs(div[a] - ref));
+    c.div_max = std::max(c.div_max, std::fabs(ref));
+  }
+
   for (std::size_t a = 0; a < f.x.size(); ++a) {
     ++c.particles;
     c.class_mismatch += own.cls[a] != fused.cls[a];
@@ -115,6 +147,11 @@ void check(const char* tag, const Comparison& c, Real tol, const std::string& wh
                            "at least 45 of the 50 outer-row particles"));
   SPH_CHECK(log().at_most(t + "surface particles away from the free top and side", static_cast<double>(c.surface_off_edge), 0,
                           "the floor and the left wall complete the kernel: no surface particle there, nor inside"));
+  SPH_CHECK(log().at_least(t + "largest |div(delta r)| of the test field", c.div_max, 1e-3,
+                           "random shifts of up to 0.01 dx: a divergence of order 1e-2, so the comparison below is not of zeros"));
+  SPH_CHECK(log().at_most(t + "largest |div(delta r)| difference, rate sweep against brute force, relative to the largest",
+                          c.div_err / c.div_max, 1e-12,
+                          "the same sum over the same water neighbours and dummies, grouped differently: round-off of about 40 terms"));
 }
 
 BOOST_AUTO_TEST_CASE(water_alone_identical) {

@@ -36,7 +36,10 @@ struct RateScratch {
 //! the corrector's sweep from the neighbours it has gathered: for a heavy-phase (phase 0) particle a,
 //!   div(delta r)_a = sum_b V_b (delta r_b - delta r_a) . grad_a W_ab over heavy-phase fluid neighbours (+ walls,
 //!   delta r = 0), V_b = m_b / rho0 (reference volumes: with m_b / rho_b a particle whose density had fallen
-//!   weighed more and pulled its neighbours down in turn, a runaway to negative densities); light phases: 0.
+//!   weighed more and pulled its neighbours down in turn, a runaway to negative densities); light phases: 0
+//!   (mass rides on the particles: a shift that spreads water particles must lower their density, or the water's
+//!   volume sum m/rho drifts from the area it covers, study shifting_disorder; applied to air too, the correction
+//!   fed back through the air pressure and blew air out of the hydrostatic tank).
 //! The pairs are those of this evaluation (phi^{n+1/2}), half a step before the shift is applied.
 struct ShiftDivergence {
   const Real* dr = nullptr;  //!< the heavy shifts, packed: component d of b at [D b + d] (light phases: 0) [m]

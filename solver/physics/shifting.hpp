@@ -78,7 +78,8 @@ void heavy_shifts(const Fluid<D>& f, const ShiftingParams& prm, Real h, Real dt,
 //! Moves the fluid particles: the heavy shifts `shift` of step 1 (and, with mass_consistent, rho_a *= 1 - div_shift_a,
 //! the divergence of those shifts from the corrector's sweep: 0 for light phases), then step 2 for the light
 //! phases (grad C at the shifted water, U from the current velocities, in a sweep over the light particles
-//! only; none without them); `shift` is then the light phases' scratch. The cell lists of the step must still be valid (particles moved less than their skin).
+//! only; none without them); `shift` is then the light phases' scratch. The cell lists of the step must still be
+//! valid (particles moved less than their skin).
 //! Returns the largest |delta r| applied [m].
 template <int D>
 Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_cells, const CellList<D>& wall_cells,

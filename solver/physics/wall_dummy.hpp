@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "eos/tait.hpp"
 
 #include "kernels/gaussian.hpp"
@@ -38,10 +39,12 @@ namespace sph::physics {
 
 enum class DummyPressure { all_phases, per_phase, per_phase_max };
 
-//! The rule of a valid numerics.dummy_pressure value (case_spec.cpp checks the names).
+//! The rule named by numerics.dummy_pressure (case_spec.cpp checks the names at load; any other name throws).
 inline DummyPressure dummy_pressure_rule(const std::string& name) {
   if (name == "all_phases") return DummyPressure::all_phases;
-  return name == "per_phase" ? DummyPressure::per_phase : DummyPressure::per_phase_max;
+  if (name == "per_phase") return DummyPressure::per_phase;
+  if (name == "per_phase_max") return DummyPressure::per_phase_max;
+  throw InputError("numerics.dummy_pressure = \"" + name + "\" (allowed: \"per_phase\", \"per_phase_max\", \"all_phases\")");
 }
 
 //! Lowest pressure a dummy may take for phase `eos` (its cut-off, and above vacuum -B).

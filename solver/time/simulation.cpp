@@ -319,9 +319,10 @@ void Simulation<D>::step() {
 
   // F^{n+1/2} (over F^n, used up by the predictor); with the mass-consistent shifting the same sweep forms the
   // divergence of the heavy shifts (into div_shift_)
-  const physics::ShiftDivergence sd{surface_.grad_C.empty() ? nullptr : surface_.grad_C[0].data(),
-                                    1.0 / spec_.phases[0].rho0, div_shift_.data()};
-  compute_rates(t_ + half, drho_, du_, false, shifting && shifting_params().mass_consistent ? &sd : nullptr);
+  const physics::ShiftingParams prm = shifting_params();
+  const physics::ShiftDivergence sd{surface_.grad_C.empty() ? nullptr : surface_.grad_C[0].data(), 1.0 / prm.rho0_heavy,
+                                    div_shift_.data()};
+  compute_rates(t_ + half, drho_, du_, false, shifting && prm.mass_consistent ? &sd : nullptr);
   t0 = Clock::now();
 #pragma omp parallel for schedule(static)
   for (Index a = 0; a < N; ++a) {  // corrector: phi^{n+1} = phi^n + dt F^{n+1/2}, x^n = x^{n+1/2} - dt/2 u^n

@@ -2,3 +2,4 @@
 base = 'U5.5_d4'
 load 'reports/gnuplot/panel_common.gp'
 load 'reports/gnuplot/panel_paper_so_far.gp'
+load 'reports/gnuplot/panel_ladder.gp'

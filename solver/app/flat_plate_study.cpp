@@ -177,21 +177,6 @@ void write_metrics(std::ofstream& o, const std::string& run, double l, double dx
     << m.rise << " " << m.p_peak << " " << m.t_p - m.t0 << " " << m.air_speed << " " << m.t0 << " " << m.F_noise << " " << m.p_noise << "\n";
 }
 
-//! Generalised Richardson for a non-constant refinement ratio (Celik et al. 2008), finest three levels.
-void gci(const std::vector<double>& h, const std::vector<double>& f, double& p, double& gci_fine) {
-  const double r21 = h[1] / h[2], r32 = h[0] / h[1];
-  const double e21 = f[2] - f[1], e32 = f[1] - f[0];
-  p = NAN;
-  gci_fine = NAN;
-  if (e21 == 0 || e32 == 0) return;
-  const double s = (e32 / e21) > 0 ? 1.0 : -1.0;
-  double q = 0;
-  for (int it = 0; it < 100; ++it) {
-    p = std::fabs(std::log(std::fabs(e32 / e21)) + q) / std::log(r21);
-    q = std::log((std::pow(r21, p) - s) / (std::pow(r32, p) - s));
-  }
-  gci_fine = 1.25 * std::fabs(e21 / f[2]) / (std::pow(r21, p) - 1.0);
-}
 
 }  // namespace
 
@@ -322,10 +307,9 @@ int run_flat_plate_study(const Args& args) {
   std::ofstream gci_out(fs::path(out) / "gci.tex");
   gci_out << "\\begin{tabular}{lrrrrr}\\hline quantity & $\\Delta x_1$ & $\\Delta x_2$ & $\\Delta x_3$ & observed order & GCI$_{fine}$\\\\\\hline\n";
   for (const auto& [name, v] : {std::pair<std::string, std::vector<double>*>{"peak force [N]", &Fp}, {"peak centre pressure [Pa]", &Pp}, {"impulse [N s]", &Im}}) {
-    double p, g;
-    gci(ladder, *v, p, g);
+    const harness::Richardson rg = harness::richardson(ladder, *v);
     gci_out << name << " & " << harness::fmt((*v)[0], 4) << " & " << harness::fmt((*v)[1], 4) << " & " << harness::fmt((*v)[2], 4) << " & "
-            << harness::fmt(p, 3) << " & " << harness::fmt(100 * g, 3) << "\\,\\%\\\\\n";
+            << harness::fmt(rg.order, 3) << " & " << harness::fmt(100 * rg.gci_fine, 3) << "\\,\\%\\\\\n";
   }
   gci_out << "\\hline\\end{tabular}\n";
   // 4. what the particle shifting changes (issue 5): the air run at the tier's dx without it (reported)

@@ -33,16 +33,8 @@ using validate::Curve;
 using validate::Pulse;
 using validate::Table;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNaN = PointResult::kNaN;
 
-struct PointResult {
-  bool ok = false;
-  std::string status;
-  double t_contact = kNaN, t_right_dent = kNaN, t_left_corner = kNaN, v_contact = kNaN;  // paper clock [s], [m/s]
-  std::map<std::string, Pulse> pulse;   // per probe
-  std::map<std::string, double> noise;  // per probe, RMS of the fast content [Pa]
-  double V_max = kNaN, p_bubble_max = kNaN;  // trapped-air region: largest air volume after the right dent closes it [m^2], mean p [Pa]
-};
 
 std::map<std::string, Vec<2>> read_points(const fs::path& file) {
   std::map<std::string, Vec<2>> out;
@@ -79,6 +71,113 @@ std::string f4(double v) { return harness::fmt(v, 4); }
 
 }  // namespace
 
+//! Measures the run folder `dir` of point p of study s (its tier's overrides): events, probe pulses, the trapped
+//! air; writes series_<tag>.dat and bubble_<tag>.dat into out_dir, a row per probe into `peaks`, and (fields) the
+//! field pictures and points_base.csv. r.ok is false (nothing measured) unless the run completed with the current
+//! configuration.
+PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& out_dir,
+                                const std::string& tag, std::ostream& peaks, bool fields) {
+  PointResult r;
+  const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
+  r.status = run::cached_run_status(dir.string(), io::fnv1a_hex(run::resolved_text(spec)));
+  if (fs::is_directory(dir)) validate::mark_used(dir.string());  // (a point not run gets no empty folder)
+  if (r.status != "completed") return r;
+  r.ok = true;
+  const double t_skip = s.skipped_time(p);
+  const double dx = spec.run.dx;
+  const double y_s = std::floor(spec.geometry["water_depth"].value<double>().value() / dx + 1e-9) * dx;
+  const auto pts = read_points(dir / "points.csv");
+  const Table bodies = validate::read_table((dir / "bodies.csv").string());
+  Trajectory tr;
+  for (const auto& row : bodies.rows) {
+    tr.t.push_back(row[bodies.col("t")]);
+    tr.xc.push_back(row[bodies.col("x_c")]);
+    tr.yc.push_back(row[bodies.col("y_c")]);
+    tr.th.push_back(row[bodies.col("theta")]);
+    tr.vy.push_back(row[bodies.col("v_c")]);
+  }
+  r.t_contact = crossing_time(tr, pts.at("lowest"), y_s, t_skip);
+  if (pts.count("bubble_2")) r.t_right_dent = crossing_time(tr, pts.at("bubble_2"), y_s, t_skip);
+  r.t_left_corner = crossing_time(tr, pts.at("left_corner"), y_s, t_skip);
+  for (std::size_t k = 0; k + 1 < tr.t.size(); ++k)
+    if (tr.t[k] + t_skip <= r.t_contact) r.v_contact = -tr.vy[k];
+  // probes on the paper clock
+  const std::string probes_csv = (dir / "probes.csv").string();
+  std::ofstream ser(out_dir / ("series_" + tag + ".dat"));
+  ser << "# panel-study " << spec.id << " point " << p.name << ": probe pressures [Pa] on the paper clock (t_run + " << t_skip
+      << " s), nan = dry, git " << kGitSha << "\n# t[s]";
+  std::vector<Curve> curves;
+  for (const auto& name : s.probes) {
+    Curve c = validate::read_probe(probes_csv, name);
+    for (auto& x : c.x) x += t_skip;
+    const validate::Window w{r.t_contact - 1e-3, 1e9};
+    r.pulse[name] = validate::pulse(c, w);
+    r.noise[name] = validate::noise_rms(c, r.t_contact, s.noise_width);
+    double peak_box, t_box;
+    validate::peak(validate::box_average(c, s.noise_width), w, peak_box, t_box);
+    r.peak_box[name] = peak_box;
+    peaks << tag << " " << name << " " << r.pulse[name].peak << " " << r.pulse[name].x_peak << " " << r.pulse[name].impulse << " "
+          << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << " " << peak_box << "\n";
+    curves.push_back(c);
+    ser << " p_" << name << "[Pa]";
+  }
+  ser << "\n";
+  for (std::size_t i = 0; !curves.empty() && i < curves[0].x.size(); ++i) {
+    ser << curves[0].x[i];
+    for (const auto& c : curves) ser << " " << c.y[i];
+    ser << "\n";
+  }
+  // trapped air between the dents, from the snapshots
+  std::ofstream bub(out_dir / ("bubble_" + tag + ".dat"));
+  bub << "# panel-study " << spec.id << " point " << p.name << ": air in the region between the dents below the face (moves with the"
+         " panel), from the snapshots; area = sum rho0_air dx^2 / rho [m^2 per metre], git " << kGitSha
+      << "\n# t_paper[s] air_area[m^2] mean_air_p[Pa] n_air\n";
+  if (pts.count("bubble_0")) {
+    const double rho0_air = spec.phases.size() > 1 ? spec.phases[1].rho0 : kNaN;
+    const double t_close = std::isnan(r.t_right_dent) ? 1e9 : r.t_right_dent;
+    for (const auto& [t, path] : validate::snapshot_files(dir.string())) {
+      cases::Polygon2 quad;
+      for (int k = 0; k < 4; ++k) quad.v.push_back(tr.at(t, pts.at("bubble_" + std::to_string(k))));
+      const validate::Snapshot snap = validate::read_snapshot(path, t);
+      double V = 0, ps = 0;
+      long n = 0;
+      for (std::size_t i = 0; i < snap.phase.size(); ++i) {
+        if (static_cast<int>(snap.phase[i]) != 1 || !quad.inside(Vec<2>(snap.x[3 * i], snap.x[3 * i + 1]))) continue;
+        V += rho0_air * dx * dx / snap.rho[i];
+        ps += snap.p[i];
+        ++n;
+      }
+      const double tp = t + t_skip, pm = n > 0 ? ps / n : kNaN;
+      bub << tp << " " << V << " " << pm << " " << n << "\n";
+      if (tp >= t_close && n > 0) {
+        if (std::isnan(r.V_max) || V > r.V_max) r.V_max = V;
+        if (std::isnan(r.p_bubble_max) || pm > r.p_bubble_max) r.p_bubble_max = pm;
+      }
+    }
+    // field pictures of the base point at the paper's instants (nearest snapshot); its named points
+    // beside them (points_base.csv: the figures' script need not know the run folder of the tier)
+    if (fields) {
+      std::error_code ec;
+      fs::copy_file(dir / "points.csv", out_dir / "points_base.csv", fs::copy_options::overwrite_existing, ec);
+      if (ec) throw InputError("panel-study --collect: cannot copy " + (dir / "points.csv").string() + ": " + ec.message());
+      const auto files = validate::snapshot_files(dir.string());
+      for (std::size_t k = 0; k < s.field_times.size() && !files.empty(); ++k) {
+        std::size_t best = 0;
+        for (std::size_t i = 0; i < files.size(); ++i)
+          if (std::fabs(files[i].first + t_skip - s.field_times[k]) < std::fabs(files[best].first + t_skip - s.field_times[k])) best = i;
+        const validate::Snapshot snap = validate::read_snapshot(files[best].second, files[best].first);
+        std::ofstream fo(out_dir / ("field_" + std::to_string(k) + ".dat"));
+        fo << "# panel-study " << spec.id << " point " << p.name << ": particles at t_paper = " << files[best].first + t_skip
+           << " s (asked " << s.field_times[k] << " s), git " << kGitSha << "\n# x[m] y[m] p[Pa] phase(0 water, 1 air, 2 dummy)\n";
+        for (std::size_t i = 0; i < snap.phase.size(); ++i)
+          fo << snap.x[3 * i] << " " << snap.x[3 * i + 1] << " " << snap.p[i] << " " << snap.phase[i] << "\n";
+        for (std::size_t i = 0; i < snap.wall_x.size() / 3; ++i) fo << snap.wall_x[3 * i] << " " << snap.wall_x[3 * i + 1] << " nan 2\n";
+      }
+    }
+  }
+  return r;
+}
+
 int collect_panel_study(const PanelStudy& s, const std::string& out) {
   const run::CaseSpec base = run::load_case(s.case_file, {});
   harness::CheckLog log(base.id);
@@ -96,110 +195,11 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
            " peak of that box average [Pa] (a single sample's peak at one probe is sensitive: this one less so)\n"
         << "# point probe peak t_peak impulse rise fwhm noise peak_box\n";
   for (const PanelPoint& p : s.points) {
-    PointResult r;
     const fs::path dir = s.run_dir(out, p);
-    const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
-    r.status = run::cached_run_status(dir.string(), io::fnv1a_hex(run::resolved_text(spec)));
-    if (fs::is_directory(dir)) validate::mark_used(dir.string());  // (a point not run gets no empty folder)
+    const PointResult r = measure_panel_point(s, p, dir, out, p.name, peaks, p.name == s.base_point);
     log.holds(p.name + ": run completed", r.status == "completed",
               "every study point must have run to completion with the current configuration (run.json in " + dir.string() + ": " +
                   (r.status.empty() ? std::string("none") : r.status) + ")");
-    if (r.status != "completed") {
-      res[p.name] = r;
-      continue;
-    }
-    r.ok = true;
-    const double t_skip = s.skipped_time(p);
-    const double dx = spec.run.dx;
-    const double y_s = std::floor(spec.geometry["water_depth"].value<double>().value() / dx + 1e-9) * dx;
-    const auto pts = read_points(dir / "points.csv");
-    const Table bodies = validate::read_table((dir / "bodies.csv").string());
-    Trajectory tr;
-    for (const auto& row : bodies.rows) {
-      tr.t.push_back(row[bodies.col("t")]);
-      tr.xc.push_back(row[bodies.col("x_c")]);
-      tr.yc.push_back(row[bodies.col("y_c")]);
-      tr.th.push_back(row[bodies.col("theta")]);
-      tr.vy.push_back(row[bodies.col("v_c")]);
-    }
-    r.t_contact = crossing_time(tr, pts.at("lowest"), y_s, t_skip);
-    if (pts.count("bubble_2")) r.t_right_dent = crossing_time(tr, pts.at("bubble_2"), y_s, t_skip);
-    r.t_left_corner = crossing_time(tr, pts.at("left_corner"), y_s, t_skip);
-    for (std::size_t k = 0; k + 1 < tr.t.size(); ++k)
-      if (tr.t[k] + t_skip <= r.t_contact) r.v_contact = -tr.vy[k];
-    // probes on the paper clock
-    const std::string probes_csv = (dir / "probes.csv").string();
-    std::ofstream ser(fs::path(out) / ("series_" + p.name + ".dat"));
-    ser << "# panel-study " << base.id << " point " << p.name << ": probe pressures [Pa] on the paper clock (t_run + " << t_skip
-        << " s), nan = dry, git " << kGitSha << "\n# t[s]";
-    std::vector<Curve> curves;
-    for (const auto& name : s.probes) {
-      Curve c = validate::read_probe(probes_csv, name);
-      for (auto& x : c.x) x += t_skip;
-      const validate::Window w{r.t_contact - 1e-3, 1e9};
-      r.pulse[name] = validate::pulse(c, w);
-      r.noise[name] = validate::noise_rms(c, r.t_contact, s.noise_width);
-      double peak_box, t_box;
-      validate::peak(validate::box_average(c, s.noise_width), w, peak_box, t_box);
-      peaks << p.name << " " << name << " " << r.pulse[name].peak << " " << r.pulse[name].x_peak << " " << r.pulse[name].impulse << " "
-            << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << " " << peak_box << "\n";
-      curves.push_back(c);
-      ser << " p_" << name << "[Pa]";
-    }
-    ser << "\n";
-    for (std::size_t i = 0; !curves.empty() && i < curves[0].x.size(); ++i) {
-      ser << curves[0].x[i];
-      for (const auto& c : curves) ser << " " << c.y[i];
-      ser << "\n";
-    }
-    // trapped air between the dents, from the snapshots
-    std::ofstream bub(fs::path(out) / ("bubble_" + p.name + ".dat"));
-    bub << "# panel-study " << base.id << " point " << p.name << ": air in the region between the dents below the face (moves with the"
-           " panel), from the snapshots; area = sum rho0_air dx^2 / rho [m^2 per metre], git " << kGitSha
-        << "\n# t_paper[s] air_area[m^2] mean_air_p[Pa] n_air\n";
-    if (pts.count("bubble_0")) {
-      const double rho0_air = spec.phases.size() > 1 ? spec.phases[1].rho0 : kNaN;
-      const double t_close = std::isnan(r.t_right_dent) ? 1e9 : r.t_right_dent;
-      for (const auto& [t, path] : validate::snapshot_files(dir.string())) {
-        cases::Polygon2 quad;
-        for (int k = 0; k < 4; ++k) quad.v.push_back(tr.at(t, pts.at("bubble_" + std::to_string(k))));
-        const validate::Snapshot snap = validate::read_snapshot(path, t);
-        double V = 0, ps = 0;
-        long n = 0;
-        for (std::size_t i = 0; i < snap.phase.size(); ++i) {
-          if (static_cast<int>(snap.phase[i]) != 1 || !quad.inside(Vec<2>(snap.x[3 * i], snap.x[3 * i + 1]))) continue;
-          V += rho0_air * dx * dx / snap.rho[i];
-          ps += snap.p[i];
-          ++n;
-        }
-        const double tp = t + t_skip, pm = n > 0 ? ps / n : kNaN;
-        bub << tp << " " << V << " " << pm << " " << n << "\n";
-        if (tp >= t_close && n > 0) {
-          if (std::isnan(r.V_max) || V > r.V_max) r.V_max = V;
-          if (std::isnan(r.p_bubble_max) || pm > r.p_bubble_max) r.p_bubble_max = pm;
-        }
-      }
-      // field pictures of the base point at the paper's instants (nearest snapshot); its named points
-      // beside them (points_base.csv: the figures' script need not know the run folder of the tier)
-      if (p.name == s.base_point) {
-        std::error_code ec;
-        fs::copy_file(dir / "points.csv", fs::path(out) / "points_base.csv", fs::copy_options::overwrite_existing, ec);
-        if (ec) throw InputError("panel-study --collect: cannot copy " + (dir / "points.csv").string() + ": " + ec.message());
-        const auto files = validate::snapshot_files(dir.string());
-        for (std::size_t k = 0; k < s.field_times.size() && !files.empty(); ++k) {
-          std::size_t best = 0;
-          for (std::size_t i = 0; i < files.size(); ++i)
-            if (std::fabs(files[i].first + t_skip - s.field_times[k]) < std::fabs(files[best].first + t_skip - s.field_times[k])) best = i;
-          const validate::Snapshot snap = validate::read_snapshot(files[best].second, files[best].first);
-          std::ofstream fo(fs::path(out) / ("field_" + std::to_string(k) + ".dat"));
-          fo << "# panel-study " << base.id << " point " << p.name << ": particles at t_paper = " << files[best].first + t_skip
-             << " s (asked " << s.field_times[k] << " s), git " << kGitSha << "\n# x[m] y[m] p[Pa] phase(0 water, 1 air, 2 dummy)\n";
-          for (std::size_t i = 0; i < snap.phase.size(); ++i)
-            fo << snap.x[3 * i] << " " << snap.x[3 * i + 1] << " " << snap.p[i] << " " << snap.phase[i] << "\n";
-          for (std::size_t i = 0; i < snap.wall_x.size() / 3; ++i) fo << snap.wall_x[3 * i] << " " << snap.wall_x[3 * i + 1] << " nan 2\n";
-        }
-      }
-    }
     events << p.name << " " << p.U << " " << p.deadrise << " " << r.t_contact << " " << r.t_right_dent << " " << r.t_left_corner << " "
            << r.v_contact << " " << r.V_max << " " << r.p_bubble_max << "\n";
     res[p.name] = r;

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -104,6 +105,26 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
     s.g = -base.gravity[1];
     if (!(s.g > 0)) throw InputError(s.case_file + ": panel-study needs gravity pointing down (gravity.g[1] < 0)");
   }
+  if (const toml::table* lt = top.table("ladder", false)) {
+    io::TableReader r(*lt, "ladder");
+    PanelLadder& L = s.ladder;
+    L.point = r.string("point", std::nullopt);
+    L.dx = r.real_list("dx", std::nullopt, 1e-5, 1.0);
+    L.start_gap = r.real("start_gap", std::nullopt, 0.0, 10.0, true);
+    L.settled_rel = r.real("settled_rel", std::nullopt, 0.0, 1.0, true);
+    L.why = r.string("why", std::nullopt);
+    r.finish();
+    bool found = false;
+    for (const auto& q : s.points) found = found || q.name == L.point;
+    if (!found) throw InputError("study.toml: ladder.point = \"" + L.point + "\" is not a [[point]] name");
+    if (L.dx.size() < 2) throw InputError("study.toml: ladder.dx needs at least two spacings (coarse to fine), got " + std::to_string(L.dx.size()));
+    for (std::size_t k = 1; k < L.dx.size(); ++k)
+      if (!(L.dx[k] < L.dx[k - 1]))
+        throw InputError("study.toml: ladder.dx must decrease (coarse to fine): " + num(L.dx[k]) + " m after " + num(L.dx[k - 1]) + " m");
+    if (L.start_gap > s.start_height)
+      throw InputError("study.toml: ladder.start_gap = " + num(L.start_gap) + " m is above study.start_height = " + num(s.start_height) + " m");
+    s.has_ladder = true;
+  }
   top.table("checks", false);  // read by the collect step
   top.finish();
   return s;
@@ -128,6 +149,26 @@ std::vector<std::string> PanelStudy::overrides(const PanelPoint& p) const {
   return ov;
 }
 
+//! "dx<mm>mm" with as few digits as name the spacing (0.004 -> dx4mm, 0.0025 -> dx2.5mm).
+std::string rung_tier(double dx) {
+  char b[32];
+  std::snprintf(b, sizeof b, "dx%.6gmm", 1e3 * dx);
+  return b;
+}
+
+PanelStudy rung_study(const PanelStudy& s, double dx) {
+  PanelStudy r = s;
+  r.tier = rung_tier(dx);
+  r.tier_set = {"run.dx=" + num(dx)};
+  r.start_gap = s.ladder.start_gap;
+  r.tier_why = s.ladder.why;
+  r.points.clear();
+  for (const auto& q : s.points)
+    if (q.name == s.ladder.point) r.points.push_back(q);
+  r.base_point = s.ladder.point;
+  return r;
+}
+
 //! One folder per point and tier (OUT/U5.5_d4_paper): a TIER=paper sweep, hours long and resumable, must not
 //! overwrite the default tier's runs in the same OUT (make validate keeps both).
 fs::path PanelStudy::run_dir(const std::string& out, const PanelPoint& p) const { return fs::path(out) / (p.name + "_" + tier); }
@@ -149,25 +190,57 @@ void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string
 }
 
 int run_panel_study(const Args& args) {
-  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point"}, {"--list", "--collect"});
+  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point", "--rung"}, {"--list", "--collect", "--ladder"});
   if (cli.help) {
     std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N] [--wall-time S]\n"
                  "  --list     print the study points, one per line\n"
                  "  --point P  run point P only (its own folder OUT/P with run.json; cached by configuration hash)\n"
                  "  --collect  measure every point run so far and evaluate the checks (points not run fail)\n"
-                 "  (neither)  run every point, one after another, then collect\n";
+                 "  (neither)  run every point, one after another, then collect\n"
+                 "  --ladder   the resolution ladder of study.toml [ladder] instead (its point at every ladder.dx, from\n"
+                 "             ladder.start_gap; --tier is not used): run the rungs not run yet, then collect them into OUT/ladder;\n"
+                 "             with --collect only collect\n"
+                 "  --rung DX  run the ladder's rung at spacing DX [m] only (one of ladder.dx; OUT/<point>_dx<mm>mm)\n";
     return 0;
   }
   const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
   const std::string point = cli.values.count("--point") ? cli.values.at("--point") : std::string();
   const bool list = cli.flags.count("--list") > 0, collect = cli.flags.count("--collect") > 0;
+  const bool ladder = cli.flags.count("--ladder") > 0;
+  const std::string rung = cli.values.count("--rung") ? cli.values.at("--rung") : std::string();
   const PanelStudy s = read_panel_study(dir, tier);
+  if ((ladder || !rung.empty()) && !s.has_ladder) throw InputError(dir + "/study.toml has no [ladder] table (needed by --ladder and --rung)");
+  if ((ladder || !rung.empty()) && (list || !point.empty())) throw InputError("--ladder and --rung go with neither --list nor --point");
   if (list) {
     for (const auto& p : s.points) std::cout << p.name << "\n";
     return 0;
   }
   if (out.empty()) throw InputError("panel-study needs --out OUT");
   fs::create_directories(out);
+  if (!rung.empty()) {
+    char* end = nullptr;
+    const double dx = std::strtod(rung.c_str(), &end);
+    std::string allowed;
+    for (double d : s.ladder.dx) {
+      if (end != rung.c_str() && *end == '\0' && std::fabs(dx - d) <= 1e-9 * d) {
+        const PanelStudy r = rung_study(s, d);
+        run_panel_point(r, r.points.front(), out, cli);
+        return 0;
+      }
+      char b[32];
+      std::snprintf(b, sizeof b, "%g", d);
+      allowed += (allowed.empty() ? "" : ", ") + std::string(b);
+    }
+    throw InputError("--rung " + rung + " is not allowed (one of study.toml ladder.dx: " + allowed + " m)");
+  }
+  if (ladder) {
+    if (!collect)
+      for (double d : s.ladder.dx) {
+        const PanelStudy r = rung_study(s, d);
+        run_panel_point(r, r.points.front(), out, cli);
+      }
+    return collect_panel_ladder(s, out);
+  }
   if (!point.empty()) {
     for (const auto& p : s.points)
       if (p.name == point) {

@@ -5,10 +5,14 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <limits>
+#include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "app/study_cli.hpp"
+#include "app/validate_data.hpp"
 
 namespace sph::app {
 
@@ -25,6 +29,15 @@ struct PanelData {
   double rel_tol = 0;
 };
 
+//! The resolution ladder (study.toml [ladder]): one point run at several spacings from one start, to see
+//! which measures converge (slamsph panel-study --ladder / --rung DX; folders OUT/<point>_dx<mm>mm).
+struct PanelLadder {
+  std::string point, why;
+  std::vector<double> dx;  //!< spacings [m], coarse to fine
+  double start_gap = 0;    //!< every rung's start [m]
+  double settled_rel = 0;  //!< a measure has settled when its two finest rungs differ by at most this fraction
+};
+
 struct PanelStudy {
   std::string dir, tier, case_file, tier_why, base_point;
   toml::table toml;
@@ -37,6 +50,8 @@ struct PanelStudy {
   std::vector<std::string> tier_set, probes;
   std::vector<PanelPoint> points;
   std::vector<PanelData> data;
+  bool has_ladder = false;
+  PanelLadder ladder;
 
   double start_velocity(const PanelPoint& p) const;
   double skipped_time(const PanelPoint& p) const;
@@ -45,8 +60,28 @@ struct PanelStudy {
   std::filesystem::path run_dir(const std::string& out, const PanelPoint& p) const;
 };
 
+//! What the collect measures of one completed run; paper clock [s], [m/s].
+struct PointResult {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  bool ok = false;
+  std::string status;
+  double t_contact = kNaN, t_right_dent = kNaN, t_left_corner = kNaN, v_contact = kNaN;
+  std::map<std::string, validate::Pulse> pulse;  //!< per probe
+  std::map<std::string, double> noise;           //!< per probe, RMS of the fast content [Pa]
+  std::map<std::string, double> peak_box;        //!< per probe, peak of the box average over noise_width [Pa]
+  //! trapped-air region: largest air area after the right dent closes it [m^2/m], largest mean air pressure [Pa]
+  double V_max = kNaN, p_bubble_max = kNaN;
+};
+
 PanelStudy read_panel_study(const std::string& dir, const std::string& tier);
 void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, const StudyCli& cli);
+PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const std::filesystem::path& dir,
+                                const std::filesystem::path& out_dir, const std::string& tag, std::ostream& peaks, bool fields);
+//! The study of one ladder rung: the ladder's point alone, at spacing dx, from the ladder's start; tier "dx<mm>mm".
+PanelStudy rung_study(const PanelStudy& s, double dx);
+//! Measures the ladder's rungs run so far into OUT/ladder (ladder.dat, ladder.tex, series and bubble files),
+//! records its checks; 1 when one failed.
+int collect_panel_ladder(const PanelStudy& s, const std::string& out);
 //! Measures every point, writes the tables and figures' data, records the checks; 1 when one failed.
 int collect_panel_study(const PanelStudy& s, const std::string& out);
 

@@ -1,6 +1,7 @@
 //! \file convergence.hpp
 //! \brief Observed orders of convergence: pairwise p_k = ln(e_k/e_{k+1}) / ln(dx_k/dx_{k+1}) (Roache) and
-//! the least-squares slope of ln e against ln dx over the finest n points (MOOSE), by gsl_fit_linear.
+//! the least-squares slope of ln e against ln dx over the finest n points (MOOSE), by gsl_fit_linear; the
+//! generalised Richardson extrapolation of a quantity (no exact value) over three levels (Celik et al. 2008).
 #pragma once
 
 #include <vector>
@@ -12,5 +13,16 @@ std::vector<double> pairwise_orders(const std::vector<double>& dx, const std::ve
 double fitted_order(const std::vector<double>& dx, const std::vector<double>& err, std::size_t finest = 3);
 //! True when the errors fall strictly along the ladder.
 bool monotone_decreasing(const std::vector<double>& err);
+
+//! Generalised Richardson extrapolation (Celik et al. 2008, J. Fluids Eng. 130, 078001) of a quantity f over its
+//! finest three levels h (coarse to fine, any refinement ratios): the observed order p and the fine-grid
+//! convergence index GCI = 1.25 |f_1 - f_2| / |f_1| / (r_21^p - 1). Oscillatory convergence (the two changes of
+//! opposite sign) is flagged and still gets Celik's |.| order. All nan when a change is zero or fewer than
+//! three levels are given.
+struct Richardson {
+  double order, gci_fine;
+  bool oscillatory;
+};
+Richardson richardson(const std::vector<double>& h, const std::vector<double>& f);
 
 }  // namespace sph::harness

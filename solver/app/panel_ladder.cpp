@@ -1,0 +1,128 @@
+//! \file panel_ladder.cpp
+//! \brief `slamsph panel-study DIR --ladder [--collect]`: the resolution ladder of an insulation-panel study
+//! (study.toml [ladder]): one point run at each spacing of ladder.dx from one start (ladder.start_gap), each rung
+//! measured by the collect's own measurement (measure_panel_point), to show which measures converge.
+//! Writes OUT/ladder/ladder.dat, ladder.tex, peaks.dat, series_<rung>.dat and bubble_<rung>.dat. Checks: per
+//! measure, its two finest rungs within ladder.settled_rel of each other; the table also gives the observed order
+//! and GCI of the three finest rungs (generalised Richardson, harness::richardson), marked when they oscillate.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+
+#include "app/panel_study.hpp"
+#include "harness/checks.hpp"
+#include "harness/convergence.hpp"
+#include "harness/latex.hpp"
+#include "run/case_spec.hpp"
+#include "run/runner.hpp"
+#include "version.hpp"
+
+namespace sph::app {
+
+namespace {
+namespace fs = std::filesystem;
+constexpr double kNaN = PointResult::kNaN;
+
+struct Measure {
+  std::string col, label, tex, unit;  // col: the column name in ladder.dat
+  double scale;  // value * scale in the table
+  std::function<double(const PointResult&)> get;
+};
+
+}  // namespace
+
+int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
+  const PanelLadder& L = s.ladder;
+  const fs::path ldir = fs::path(out) / "ladder";
+  fs::create_directories(ldir);
+  const run::CaseSpec base = run::load_case(s.case_file, {});
+  harness::CheckLog log(base.id + "_ladder");
+  std::ofstream peaks(ldir / "peaks.dat");
+  peaks << "# slamsph panel-study " << base.id << " resolution ladder, point " << L.point << ", start " << L.start_gap << " m, git " << kGitSha
+        << "\n# per rung and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa],"
+           " peak of the box average over " << s.noise_width << " s [Pa]\n# rung probe peak t_peak impulse rise fwhm noise peak_box\n";
+  std::vector<double> dx;
+  std::vector<PointResult> res;
+  for (double d : L.dx) {
+    const PanelStudy rs = rung_study(s, d);
+    const PanelPoint& p = rs.points.front();
+    const fs::path dir = rs.run_dir(out, p);
+    PointResult r = measure_panel_point(rs, p, dir, ldir, rs.tier, peaks, false);
+    log.holds(rs.tier + ": run completed", r.ok,
+              "every rung of the ladder must have run to completion with the current configuration (run.json in " + dir.string() + ": " +
+                  (r.status.empty() ? std::string("none") : r.status) + "; slamsph panel-study --rung " + std::to_string(d) + ")");
+    dx.push_back(d);
+    res.push_back(r);
+  }
+
+  const std::string first = s.probes.front();
+  std::vector<Measure> ms;
+  for (const auto& n : s.probes)
+    ms.push_back({n + "_peak", n + " peak", n + " [MPa]", "Pa", 1e-6, [n](const PointResult& r) { return r.ok ? r.pulse.at(n).peak : kNaN; }});
+  ms.push_back({first + "_box", first + " peak of the " + harness::fmt(1e3 * s.noise_width, 2) + " ms box average", first + " box [MPa]", "Pa", 1e-6,
+                [first](const PointResult& r) { return r.ok ? r.peak_box.at(first) : kNaN; }});
+  ms.push_back({"air_area", "largest trapped air area", "air area [cm$^2$]", "m^2", 1e4, [](const PointResult& r) { return r.ok ? r.V_max : kNaN; }});
+  ms.push_back({"air_p", "largest mean trapped-air pressure", "air $p$ [kPa]", "Pa", 1e-3, [](const PointResult& r) { return r.ok ? r.p_bubble_max : kNaN; }});
+  ms.push_back({"t_" + first + "_peak", "time of the " + first + " peak", first + " at [ms]", "s", 1e3, [first](const PointResult& r) { return r.ok ? r.pulse.at(first).x_peak : kNaN; }});
+
+  const std::size_t n = dx.size();
+  std::vector<double> change(ms.size(), kNaN);
+  std::vector<harness::Richardson> rich;
+  for (std::size_t m = 0; m < ms.size(); ++m) {
+    const double qf = ms[m].get(res[n - 1]), q2 = ms[m].get(res[n - 2]);
+    std::vector<double> q;
+    for (const auto& r : res) q.push_back(ms[m].get(r));
+    rich.push_back(harness::richardson(dx, q));
+    if (ms[m].unit == "s") continue;  // a time is shown, not checked: a relative change of a clock reading means nothing
+    change[m] = std::fabs(qf - q2) / std::fabs(qf);
+    log.at_most(ms[m].label + ": |q(" + harness::fmt(1e3 * dx[n - 1], 3) + " mm) - q(" + harness::fmt(1e3 * dx[n - 2], 3) + " mm)| / q(" +
+                    harness::fmt(1e3 * dx[n - 1], 3) + " mm)",
+                change[m], L.settled_rel,
+                "a measure has settled on the ladder when its two finest rungs differ by at most " + harness::fmt(100 * L.settled_rel, 3) +
+                    " % (study.toml ladder.settled_rel): " + L.why);
+  }
+
+  std::ofstream dat(ldir / "ladder.dat");
+  dat << "# slamsph panel-study " << base.id << " resolution ladder: point " << L.point << " at each spacing, start " << L.start_gap
+      << " m above the water, git " << kGitSha << "\n# columns after the events (paper clock):";
+  for (const auto& m : ms) dat << " " << m.col << " = " << m.label << ";";
+  dat << " nan: rung not run\n# dx[m] t_contact[s] t_left_corner[s]";
+  for (const auto& m : ms) dat << " " << m.col << "[" << m.unit << "]";
+  dat << "\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    dat << dx[k] << " " << res[k].t_contact << " " << res[k].t_left_corner;
+    for (const auto& m : ms) dat << " " << m.get(res[k]);
+    dat << "\n";
+  }
+  std::ofstream tex(ldir / "ladder.tex");
+  tex << "\\begin{tabular}{r";
+  for (std::size_t m = 0; m < ms.size(); ++m) tex << "r";
+  tex << "}\\toprule $\\Delta x$ [mm]";
+  for (const auto& m : ms) tex << " & " << m.tex;
+  tex << "\\\\\\midrule\n";
+  auto cell = [](double v) { return std::isfinite(v) ? harness::fmt(v, 3) : std::string("--"); };
+  for (std::size_t k = 0; k < n; ++k) {
+    tex << harness::fmt(1e3 * dx[k], 3);
+    for (const auto& m : ms) tex << " & " << cell(m.scale * m.get(res[k]));
+    tex << "\\\\\n";
+  }
+  tex << "\\midrule change, finest two [\\%]";
+  for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << cell(100 * change[m]);
+  tex << "\\\\\nobserved order, finest three";
+  for (const auto& r : rich) tex << " & " << cell(r.order) << (r.oscillatory ? "$^\\dagger$" : "");
+  tex << "\\\\\nGCI$_{fine}$ [\\%]";
+  for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << (ms[m].unit == "s" ? std::string("--") : cell(100 * rich[m].gci_fine));
+  tex << "\\\\\n\\bottomrule\\end{tabular}\\\\[2pt]\n$^\\dagger$ the changes between the three finest rungs alternate in sign "
+         "(oscillatory: the order is Celik's $|\\cdot|$ form, not a rate of convergence).\n";
+  std::ofstream info(ldir / "ladder_info.tex");
+  info << "Point \\texttt{" << harness::latex_escape(L.point) << "} at $\\Delta x$ =";
+  for (std::size_t k = 0; k < n; ++k) info << (k ? ", " : " ") << harness::fmt(1e3 * dx[k], 3);
+  info << "~mm, each started with the panel's pivot " << 1e3 * L.start_gap << "~mm above the water (times on the paper's clock). "
+       << harness::latex_escape(L.why) << "\n";
+  std::cout << "panel-study " << base.id << " ladder: " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";
+  return log.failures() > 0 ? 1 : 0;
+}
+
+}  // namespace sph::app

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -129,7 +130,7 @@ Row measure(const std::string& label, const std::string& case_file, double dx, i
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+int bench_main(int argc, char** argv) {
   const std::string water = argc > 1 ? argv[1] : "validation/dambreak_lobovsky2014/case.toml";
   const std::string air = argc > 2 ? argv[2] : "validation/dambreak_lobovsky2014_air/case.toml";
   const std::string csv = argc > 3 ? argv[3] : "bench_engine.csv";
@@ -179,4 +180,19 @@ int main(int argc, char** argv) {
               "bound for the rest)\n",
               csv.c_str());
   return 0;
+}
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf("usage: bench_engine [WATER.toml [AIR.toml [OUT.csv [--quick]]]] (make bench runs it; defaults: the two\n"
+                  "  Lobovsky dam-break case files, bench_engine.csv; --quick: the 2e4 and 8e4 sizes only)\n");
+      return 0;
+    }
+  try {
+    return bench_main(argc, argv);
+  } catch (const std::exception& e) {  // a bad case file or path: a message and exit 2, not an abort
+    std::fprintf(stderr, "bench_engine: error: %s\n", e.what());
+    return 2;
+  }
 }

@@ -93,6 +93,10 @@ double sweep(const Lattice& L, const Solver& solver, Real h, std::vector<Real>& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("usage: bench_pair_kernel [OUT.csv] (make bench runs it; default bench_pair_kernel.csv)\n");
+    return 0;
+  }
   const std::string csv = argc > 1 ? argv[1] : "bench_pair_kernel.csv";
   const int n = 300;  // 90 000 particles
   const Real dx = 1e-3, h = 1.2 * dx;

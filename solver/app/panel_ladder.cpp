@@ -4,7 +4,8 @@
 //! measured by the collect's own measurement (measure_panel_point), to show which measures converge.
 //! Writes OUT/ladder/ladder.dat, ladder.tex, peaks.dat, series_<rung>.dat and bubble_<rung>.dat. Checks: per
 //! measure, its two finest rungs within ladder.settled_rel of each other; the table also gives the observed order
-//! and GCI of the three finest rungs (generalised Richardson, harness::richardson), marked when they oscillate.
+//! and GCI of the three finest rungs (generalised Richardson, harness::richardson), marked when they oscillate
+//! or diverge.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -111,11 +112,12 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   tex << "\\midrule change, finest two [\\%]";
   for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << cell(100 * change[m]);
   tex << "\\\\\nobserved order, finest three";
-  for (const auto& r : rich) tex << " & " << cell(r.order) << (r.oscillatory ? "$^\\dagger$" : "");
+  for (const auto& r : rich) tex << " & " << (r.diverging ? std::string("div.$^\\ddagger$") : cell(r.order) + (r.oscillatory ? "$^\\dagger$" : ""));
   tex << "\\\\\nGCI$_{fine}$ [\\%]";
   for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << (ms[m].unit == "s" ? std::string("--") : cell(100 * rich[m].gci_fine));
   tex << "\\\\\n\\bottomrule\\end{tabular}\\\\[2pt]\n$^\\dagger$ the changes between the three finest rungs alternate in sign "
-         "(oscillatory: the order is Celik's $|\\cdot|$ form, not a rate of convergence).\n";
+         "(oscillatory: the order is Celik's $|\\cdot|$ form, not a rate of convergence); "
+         "$^\\ddagger$ diverging: the change between the two finest rungs is too large for any positive order of $q_0 + C\\,\\Delta x^p$.\n";
   std::ofstream info(ldir / "ladder_info.tex");
   info << "Point \\texttt{" << harness::latex_escape(L.point) << "} at $\\Delta x$ =";
   for (std::size_t k = 0; k < n; ++k) info << (k ? ", " : " ") << harness::fmt(1e3 * dx[k], 3);

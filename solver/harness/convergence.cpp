@@ -39,13 +39,17 @@ bool monotone_decreasing(const std::vector<double>& err) {
 
 Richardson richardson(const std::vector<double>& h, const std::vector<double>& f) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  Richardson out{nan, nan, false};
+  Richardson out{nan, nan, false, false};
   const std::size_t n = std::min(h.size(), f.size());
   if (n < 3) return out;
   const double h1 = h[n - 1], h2 = h[n - 2], h3 = h[n - 3], f1 = f[n - 1], f2 = f[n - 2], f3 = f[n - 3];
   const double r21 = h2 / h1, r32 = h3 / h2, e21 = f2 - f1, e32 = f3 - f2;  // Celik's eps_21 = phi_2 - phi_1
   if (e21 == 0 || e32 == 0 || !std::isfinite(e21 + e32)) return out;
   const double s = (e32 / e21) > 0 ? 1.0 : -1.0;
+  if (s > 0 && e32 / e21 <= std::log(r32) / std::log(r21)) {
+    out.diverging = true;
+    return out;
+  }
   double p = 0, q = 0;
   for (int it = 0; it < 100; ++it) {  // Celik's fixed point: p = |ln|e32/e21| + q(p)| / ln r21
     p = std::fabs(std::log(std::fabs(e32 / e21)) + q) / std::log(r21);

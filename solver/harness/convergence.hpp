@@ -17,11 +17,13 @@ bool monotone_decreasing(const std::vector<double>& err);
 //! Generalised Richardson extrapolation (Celik et al. 2008, J. Fluids Eng. 130, 078001) of a quantity f over its
 //! finest three levels h (coarse to fine, any refinement ratios): the observed order p and the fine-grid
 //! convergence index GCI = 1.25 |f_1 - f_2| / |f_1| / (r_21^p - 1). Oscillatory convergence (the two changes of
-//! opposite sign) is flagged and still gets Celik's |.| order. All nan when a change is zero or fewer than
-//! three levels are given.
+//! opposite sign) is flagged and still gets Celik's |.| order. Diverging (flagged, order and GCI nan): changes of
+//! one sign that shrink too little for any p > 0 of f = f0 + C h^p, i.e. e32/e21 <= ln r32 / ln r21 (the p -> 0
+//! limit of (h3^p - h2^p)/(h2^p - h1^p)); Celik's |.| form would give such a sequence a spurious positive order.
+//! All nan when a change is zero or fewer than three levels are given.
 struct Richardson {
   double order, gci_fine;
-  bool oscillatory;
+  bool oscillatory, diverging;
 };
 Richardson richardson(const std::vector<double>& h, const std::vector<double>& f);
 

@@ -38,7 +38,8 @@ BOOST_AUTO_TEST_CASE(richardson_constant_ratio) {
   SPH_CHECK(log().near("order, ratio 2, f = 3 + 0.7 h^2", r.order, 2.0, 1e-10, "Celik's fixed point gives the exponent of an exact power law"));
   const double gci = 1.25 * std::fabs(f[1] - f[2]) / f[2] / 3.0;
   SPH_CHECK(log().near_rel("GCI_fine, ratio 2", r.gci_fine, gci, 1e-10, "Celik et al. 2008 Eq. 5: 1.25 |e21 / f1| / (r21^p - 1) with p = 2"));
-  SPH_CHECK(log().holds("monotone convergence is not flagged oscillatory", !r.oscillatory, "both changes have the same sign"));
+  SPH_CHECK(log().holds("monotone convergence is flagged neither oscillatory nor diverging", !r.oscillatory && !r.diverging,
+                        "both changes have the same sign and shrink as h^2"));
 }
 
 BOOST_AUTO_TEST_CASE(richardson_non_constant_ratio) {
@@ -55,6 +56,16 @@ BOOST_AUTO_TEST_CASE(richardson_non_constant_ratio) {
 BOOST_AUTO_TEST_CASE(richardson_oscillatory_and_degenerate) {
   const auto osc = sph::harness::richardson({4e-3, 3e-3, 2e-3}, {0.19e6, 0.30e6, 0.26e6});
   SPH_CHECK(log().holds("changes of opposite sign are flagged oscillatory", osc.oscillatory, "e32 = +0.11 MPa, e21 = -0.04 MPa"));
+  // the LNG panel ladder's P1 peak at 4, 3, 2 mm (session 12): 0.191, 0.261, 0.467 MPa. With these ratios
+  // (1.33, 1.5) a positive order needs e32/e21 > ln(4/3)/ln(3/2) = 0.709; here 0.070/0.206 = 0.34
+  const auto div = sph::harness::richardson({4e-3, 3e-3, 2e-3}, {0.191e6, 0.261e6, 0.467e6});
+  SPH_CHECK(log().holds("changes growing faster than any positive order allows are flagged diverging, order nan",
+                        div.diverging && std::isnan(div.order) && std::isnan(div.gci_fine) && !div.oscillatory,
+                        "f = f0 + C h^p with p > 0 cannot fit: e32/e21 = 0.34 <= 0.709"));
+  // just inside: p = 0.05 at the same levels converges (slowly) and is recovered
+  const auto slow = sph::harness::richardson({4e-3, 3e-3, 2e-3}, power_law({4e-3, 3e-3, 2e-3}, 1.0, -1.0, 0.05));
+  SPH_CHECK(log().near("order 0.05 at ratios 1.33, 1.5 (near the diverging limit) is still recovered", slow.order, 0.05, 1e-6,
+                       "e32/e21 = 0.72 > 0.709: a positive order exists and the fixed point finds it"));
   const auto flat = sph::harness::richardson({4e-3, 3e-3, 2e-3}, {1.0, 2.0, 2.0});
   SPH_CHECK(log().holds("a zero change gives no order (nan)", std::isnan(flat.order) && std::isnan(flat.gci_fine), "ln|e32/e21| is undefined"));
   const auto two = sph::harness::richardson({4e-3, 2e-3}, {1.0, 2.0});

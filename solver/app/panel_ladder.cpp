@@ -2,8 +2,8 @@
 //! \brief `slamsph panel-study DIR --ladder [--collect]`: the resolution ladder of an insulation-panel study
 //! (study.toml [ladder]): one point run at each spacing of ladder.dx from one start (ladder.start_gap), each rung
 //! measured by the collect's own measurement (measure_panel_point), to show which measures converge.
-//! Writes OUT/ladder/ladder.dat, ladder.tex, peaks.dat, series_<rung>.dat and bubble_<rung>.dat. Checks: per
-//! measure, its two finest rungs within ladder.settled_rel of each other; the table also gives the observed order
+//! Writes OUT/ladder/ladder.dat, ladder.tex (the table), ladder_notes.tex (its marks), ladder_info.tex, peaks.dat,
+//! series_<rung>.dat and bubble_<rung>.dat. Checks: per measure, its two finest rungs within ladder.settled_rel of each other; the table also gives the observed order
 //! and GCI of the three finest rungs (generalised Richardson, harness::richardson), marked when they oscillate
 //! or diverge.
 #include <cmath>
@@ -53,7 +53,7 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
     PointResult r = measure_panel_point(rs, p, dir, ldir, rs.tier, peaks, false);
     log.holds(rs.tier + ": run completed", r.ok,
               "every rung of the ladder must have run to completion with the current configuration (run.json in " + dir.string() + ": " +
-                  (r.status.empty() ? std::string("none") : r.status) + "; slamsph panel-study --rung " + std::to_string(d) + ")");
+                  (r.status.empty() ? std::string("none") : r.status) + "; slamsph panel-study --rung " + harness::fmt(d, 6) + ")");
     dx.push_back(d);
     res.push_back(r);
   }
@@ -115,7 +115,9 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   for (const auto& r : rich) tex << " & " << (r.diverging ? std::string("div.$^\\ddagger$") : cell(r.order) + (r.oscillatory ? "$^\\dagger$" : ""));
   tex << "\\\\\nGCI$_{fine}$ [\\%]";
   for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << (ms[m].unit == "s" ? std::string("--") : cell(100 * rich[m].gci_fine));
-  tex << "\\\\\n\\bottomrule\\end{tabular}\\\\[2pt]\n$^\\dagger$ the changes between the three finest rungs alternate in sign "
+  tex << "\\\\\n\\bottomrule\\end{tabular}\n";
+  std::ofstream notes(ldir / "ladder_notes.tex");
+  notes << "$^\\dagger$ the changes between the three finest rungs alternate in sign "
          "(oscillatory: the order is Celik's $|\\cdot|$ form, not a rate of convergence); "
          "$^\\ddagger$ diverging: the change between the two finest rungs is too large for any positive order of $q_0 + C\\,\\Delta x^p$.\n";
   std::ofstream info(ldir / "ladder_info.tex");

@@ -5,6 +5,8 @@
 //! run.json (cached by configuration hash), so that a sweep runs as separate processes (--point, one
 //! per process: make validate -jN, GNU parallel, a job array). --collect measures every point and
 //! evaluates the checks; without --point or --collect the points run one after another, then collect.
+//! --ladder / --rung DX: the resolution ladder of study.toml [ladder] instead (one point at several spacings,
+//! OUT/<point>_dx<mm>mm; collected by panel_ladder.cpp).
 //!
 //! Start: the paper starts the panel with U at `start_height` (pivot above the water). A tier may start
 //! it lower, at `start_gap`, with the velocity of a gravity-only fall from start_height,
@@ -150,7 +152,7 @@ std::vector<std::string> PanelStudy::overrides(const PanelPoint& p) const {
 }
 
 //! "dx<mm>mm" with as few digits as name the spacing (0.004 -> dx4mm, 0.0025 -> dx2.5mm).
-std::string rung_tier(double dx) {
+static std::string rung_tier(double dx) {
   char b[32];
   std::snprintf(b, sizeof b, "dx%.6gmm", 1e3 * dx);
   return b;

@@ -309,7 +309,8 @@ int run_flat_plate_study(const Args& args) {
   for (const auto& [name, v] : {std::pair<std::string, std::vector<double>*>{"peak force [N]", &Fp}, {"peak centre pressure [Pa]", &Pp}, {"impulse [N s]", &Im}}) {
     const harness::Richardson rg = harness::richardson(ladder, *v);
     gci_out << name << " & " << harness::fmt((*v)[0], 4) << " & " << harness::fmt((*v)[1], 4) << " & " << harness::fmt((*v)[2], 4) << " & "
-            << (rg.diverging ? std::string("diverging") : harness::fmt(rg.order, 3) + (rg.oscillatory ? " (oscillatory)" : "")) << " & " << harness::fmt(100 * rg.gci_fine, 3) << "\\,\\%\\\\\n";
+            << (rg.diverging ? std::string("diverging") : harness::fmt(rg.order, 3) + (rg.oscillatory ? " (oscillatory)" : "")) << " & "
+            << (std::isfinite(rg.gci_fine) ? harness::fmt(100 * rg.gci_fine, 3) + "\\,\\%" : std::string("--")) << "\\\\\n";
   }
   gci_out << "\\hline\\end{tabular}\n";
   // 4. what the particle shifting changes (issue 5): the air run at the tier's dx without it (reported)

@@ -29,6 +29,7 @@
 #include "app/run_summary.hpp"
 #include "app/validate_data.hpp"
 #include "core/error.hpp"
+#include "harness/checks.hpp"
 #include "io/table_reader.hpp"
 #include "run/runner.hpp"
 #include "version.hpp"
@@ -222,16 +223,15 @@ int run_panel_study(const Args& args) {
   if (!rung.empty()) {
     char* end = nullptr;
     const double dx = std::strtod(rung.c_str(), &end);
+    const bool number = end != rung.c_str() && *end == '\0';
     std::string allowed;
     for (double d : s.ladder.dx) {
-      if (end != rung.c_str() && *end == '\0' && std::fabs(dx - d) <= 1e-9 * d) {
+      if (number && std::fabs(dx - d) <= 1e-9 * d) {
         const PanelStudy r = rung_study(s, d);
         run_panel_point(r, r.points.front(), out, cli);
         return 0;
       }
-      char b[32];
-      std::snprintf(b, sizeof b, "%g", d);
-      allowed += (allowed.empty() ? "" : ", ") + std::string(b);
+      allowed += (allowed.empty() ? "" : ", ") + harness::fmt(d, 6);
     }
     throw InputError("--rung " + rung + " is not allowed (one of study.toml ladder.dx: " + allowed + " m)");
   }

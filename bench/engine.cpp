@@ -161,7 +161,7 @@ int bench_main(int argc, char** argv) {
   // in increasing size (the peak RSS of the process is then that of the current case); water + air
   // (about 9.4e4 particles at dx = 3.2 mm) between 8e4 and 3e5
   for (const double n : sizes) {
-    run_case("water", water, 1.9e-3 * std::sqrt(49455.0 / n), n > 5e5 ? 3 : 10);
+    run_case("water", water, 1.9e-3 * std::sqrt(49455.0 / n), n > 5e5 ? 5 : 10);
     if (n == 8e4) run_case("water+air", air, 3.2e-3, 10);
   }
   std::ofstream out(csv);

@@ -332,17 +332,31 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
   }
 
   // ---- tables for the report ----
+  const run::CaseSpec spec0 = run::load_case(s.case_file, s.overrides(s.points.front()));
   {
+    // the scale of an impact peak in a weakly compressible code: the water-hammer pressure rho0 c0 U of the
+    // densest phase with its (artificial) sound speed, c0 being a case-file number
+    auto water_hammer = [&](const PanelPoint& p) {  // per point: a point's overrides could change c0
+      const run::CaseSpec sp = run::load_case(s.case_file, s.overrides(p));
+      const auto w = std::max_element(sp.phases.begin(), sp.phases.end(),
+                                      [](const run::PhaseSpec& a, const run::PhaseSpec& b) { return a.rho0 < b.rho0; });
+      return w->rho0 * w->c0 * p.U;
+    };
     std::ofstream tex(fs::path(out) / "peaks.tex");
     tex << "\\begin{tabular}{lrr";
-    for (std::size_t k = 0; k < s.probes.size(); ++k) tex << "r";
+    for (std::size_t k = 0; k <= s.probes.size(); ++k) tex << "r";
     tex << "}\\toprule point & $U$ [m/s] & deadrise [$^\\circ$]";
     for (const auto& n : s.probes) tex << " & " << n << " [MPa]";
-    tex << "\\\\\\midrule\n";
+    tex << " & largest / $\\rho_0 c_0 U$\\\\\\midrule\n";
     for (const PanelPoint& p : s.points) {
+      const PointResult& q = res.at(p.name);
       tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << p.U << " & " << p.deadrise;
-      for (const auto& n : s.probes) tex << " & " << (res.at(p.name).ok ? f3(res.at(p.name).pulse.at(n).peak / 1e6) : std::string("--"));
-      tex << "\\\\\n";
+      double largest = 0;
+      for (const auto& n : s.probes) {
+        tex << " & " << (q.ok ? f3(q.pulse.at(n).peak / 1e6) : std::string("--"));
+        if (q.ok) largest = std::max(largest, q.pulse.at(n).peak);
+      }
+      tex << " & " << (q.ok ? f3(largest / water_hammer(p)) : std::string("--")) << "\\\\\n";
     }
     tex << "\\bottomrule\\end{tabular}\n";
   }
@@ -358,7 +372,6 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
     tex << "\\bottomrule\\end{tabular}\n";
   }
   {
-    const run::CaseSpec spec0 = run::load_case(s.case_file, s.overrides(s.points.front()));
     std::ofstream t(fs::path(out) / "tier.tex");
     t << "\\textbf{Tier \\texttt{" << s.tier << "}}: $\\Delta x = " << 1e3 * spec0.run.dx << "$~mm; the panel starts with its pivot "
       << 1e3 * s.start_gap << "~mm above the water (the paper: " << 1e3 * s.start_height << "~mm), moving at the speed of a gravity-only fall from "

@@ -334,20 +334,21 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
   // ---- tables for the report ----
   const run::CaseSpec spec0 = run::load_case(s.case_file, s.overrides(s.points.front()));
   {
-    // the scale of an impact peak in a weakly compressible code: the water-hammer pressure rho0 c0 U of the
-    // densest phase with its (artificial) sound speed, c0 being a case-file number
-    auto water_hammer = [&](const PanelPoint& p) {  // per point: a point's overrides could change c0
+    // the scale of an impact peak in a weakly compressible code: the water-hammer pressure rho0 c0 v_c of the
+    // densest phase with its (artificial) sound speed, c0 being a case-file number, and v_c the panel's measured
+    // speed at first contact (a point's U is its start speed: Mark-III starts at 5 m/s to meet the water at 6)
+    auto water_hammer = [&](const PanelPoint& p, double v_c) {  // per point: a point's overrides could change c0
       const run::CaseSpec sp = run::load_case(s.case_file, s.overrides(p));
       const auto w = std::max_element(sp.phases.begin(), sp.phases.end(),
                                       [](const run::PhaseSpec& a, const run::PhaseSpec& b) { return a.rho0 < b.rho0; });
-      return w->rho0 * w->c0 * p.U;
+      return w->rho0 * w->c0 * v_c;
     };
     std::ofstream tex(fs::path(out) / "peaks.tex");
     tex << "\\begin{tabular}{lrr";
     for (std::size_t k = 0; k <= s.probes.size(); ++k) tex << "r";
     tex << "}\\toprule point & $U$ [m/s] & deadrise [$^\\circ$]";
     for (const auto& n : s.probes) tex << " & " << n << " [MPa]";
-    tex << " & largest / $\\rho_0 c_0 U$\\\\\\midrule\n";
+    tex << " & largest / $\\rho_0 c_0 v_c$\\\\\\midrule\n";
     for (const PanelPoint& p : s.points) {
       const PointResult& q = res.at(p.name);
       tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << p.U << " & " << p.deadrise;
@@ -356,7 +357,7 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
         tex << " & " << (q.ok ? f3(q.pulse.at(n).peak / 1e6) : std::string("--"));
         if (q.ok) largest = std::max(largest, q.pulse.at(n).peak);
       }
-      tex << " & " << (q.ok ? f3(largest / water_hammer(p)) : std::string("--")) << "\\\\\n";
+      tex << " & " << (q.ok ? f3(largest / water_hammer(p, q.v_contact)) : std::string("--")) << "\\\\\n";
     }
     tex << "\\bottomrule\\end{tabular}\n";
   }

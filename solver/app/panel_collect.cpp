@@ -110,7 +110,7 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
   for (const auto& name : s.probes) {
     Curve c = validate::read_probe(probes_csv, name);
     for (auto& x : c.x) x += t_skip;
-    const validate::Window w{r.t_contact - 1e-3, 1e9};
+    const validate::Window w{r.t_contact - PointResult::kPulseLead, 1e9};
     r.pulse[name] = validate::pulse(c, w);
     r.noise[name] = validate::noise_rms(c, r.t_contact, s.noise_width);
     double peak_box, t_box;

@@ -66,7 +66,7 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
                 [first](const PointResult& r) { return r.ok ? r.peak_box.at(first) : kNaN; }});
   // the impulse from 1 ms before contact to the end of the run (the pulse window of the collect): the load a stiff
   // structure feels from a spike much shorter than its natural period, and less bound to the spacing than the peak
-  ms.push_back({first + "_impulse", first + " impulse from 1 ms before contact to the end", first + " impulse [Pa\\,s]", "Pa*s", 1.0,
+  ms.push_back({first + "_impulse", first + " impulse from " + harness::fmt(1e3 * PointResult::kPulseLead, 3) + " ms before contact to the end", first + " impulse [Pa\\,s]", "Pa*s", 1.0,
                 [first](const PointResult& r) { return r.ok ? r.pulse.at(first).impulse : kNaN; }});
   ms.push_back({"air_area", "largest trapped air area", "air area [cm$^2$]", "m^2", 1e4, [](const PointResult& r) { return r.ok ? r.V_max : kNaN; }});
   ms.push_back({"air_p", "largest mean trapped-air pressure", "air $p$ [kPa]", "Pa", 1e-3, [](const PointResult& r) { return r.ok ? r.p_bubble_max : kNaN; }});

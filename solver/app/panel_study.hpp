@@ -63,6 +63,8 @@ struct PanelStudy {
 //! What the collect measures of one completed run; paper clock [s], [m/s].
 struct PointResult {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  //! the pulse measures (peak, impulse, rise, FWHM) of every probe run from this long before first contact [s]
+  static constexpr double kPulseLead = 1e-3;
   bool ok = false;
   std::string status;
   double t_contact = kNaN, t_right_dent = kNaN, t_left_corner = kNaN, v_contact = kNaN;

@@ -5,7 +5,8 @@
 //! undisturbed water level), per probe the pulse (peak, time, impulse, 10-90 % rise, FWHM) and its
 //! noise, the trapped-air region between the dents (air volume and mean pressure from the snapshots).
 //! Writes OUT/peaks.dat, events.dat, bubble_<point>.dat, series_<point>.dat, field_<k>.dat and the
-//! LaTeX tables peaks.tex, events.tex, tier.tex for the validation report.
+//! LaTeX tables peaks.tex, references.tex (the checked reference peaks on the water-hammer scale), events.tex, tier.tex
+//! for the validation report.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -216,6 +217,11 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
     if (jt == it->second.pulse.end()) throw InputError("study.toml [checks]: probe \"" + probe + "\" is not in study.probes");
     return jt->second.peak;
   };
+  struct ReferencePeak {
+    std::string point, probe;
+    double p;  // [Pa]
+  };
+  std::vector<ReferencePeak> references;  // the [[checks.peak]] references, for references.tex
   for (const toml::table* t : ck.tables("peak")) {
     io::TableReader r(*t, "checks.peak");
     const std::string pt = r.string("point", std::nullopt), probe = r.string("probe", std::nullopt);
@@ -223,6 +229,7 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
     const std::string why = r.string("why", std::nullopt);
     r.finish();
     log.near_rel(pt + ": " + probe + " peak [Pa]", peak_of(pt, probe), ref, tol, why);
+    references.push_back({pt, probe, ref});
   }
   for (const toml::table* t : ck.tables("event")) {
     io::TableReader r(*t, "checks.event");
@@ -333,16 +340,16 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
 
   // ---- tables for the report ----
   const run::CaseSpec spec0 = run::load_case(s.case_file, s.overrides(s.points.front()));
+  // the scale of an impact peak in a weakly compressible code: the water-hammer pressure rho0 c0 v_c of the
+  // densest phase with its (artificial) sound speed, c0 being a case-file number, and v_c the panel's measured
+  // speed at first contact (a point's U is its start speed: Mark-III starts at 5 m/s to meet the water at 6)
+  auto water_hammer = [&](const PanelPoint& p, double v_c) {  // per point: a point's overrides could change c0
+    const run::CaseSpec sp = run::load_case(s.case_file, s.overrides(p));
+    const auto w = std::max_element(sp.phases.begin(), sp.phases.end(),
+                                    [](const run::PhaseSpec& a, const run::PhaseSpec& b) { return a.rho0 < b.rho0; });
+    return w->rho0 * w->c0 * v_c;
+  };
   {
-    // the scale of an impact peak in a weakly compressible code: the water-hammer pressure rho0 c0 v_c of the
-    // densest phase with its (artificial) sound speed, c0 being a case-file number, and v_c the panel's measured
-    // speed at first contact (a point's U is its start speed: Mark-III starts at 5 m/s to meet the water at 6)
-    auto water_hammer = [&](const PanelPoint& p, double v_c) {  // per point: a point's overrides could change c0
-      const run::CaseSpec sp = run::load_case(s.case_file, s.overrides(p));
-      const auto w = std::max_element(sp.phases.begin(), sp.phases.end(),
-                                      [](const run::PhaseSpec& a, const run::PhaseSpec& b) { return a.rho0 < b.rho0; });
-      return w->rho0 * w->c0 * v_c;
-    };
     std::ofstream tex(fs::path(out) / "peaks.tex");
     tex << "\\begin{tabular}{lrr";
     for (std::size_t k = 0; k <= s.probes.size(); ++k) tex << "r";
@@ -360,6 +367,23 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
       tex << " & " << (q.ok ? f3(largest / water_hammer(p, q.v_contact)) : std::string("--")) << "\\\\\n";
     }
     tex << "\\bottomrule\\end{tabular}\n";
+  }
+  {  // the reference peaks on the same scale; the reference's speed at contact is taken to be its point's U
+    std::ofstream tex(fs::path(out) / "references.tex");
+    if (references.empty()) tex << "No reference peak is checked for this case.\n";
+    else {
+      tex << "\\begin{tabular}{llrrrr}\\toprule point & probe & reference [MPa] & reference / $\\rho_0 c_0 U$ & this run [MPa] & "
+             "this run / $\\rho_0 c_0 v_c$\\\\\\midrule\n";
+      for (const ReferencePeak& rp : references) {
+        const PanelPoint& p = *std::find_if(s.points.begin(), s.points.end(), [&](const PanelPoint& q) { return q.name == rp.point; });
+        const PointResult& q = res.at(p.name);
+        const double ours = peak_of(p.name, rp.probe);
+        tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << harness::latex_escape(rp.probe) << " & " << f3(rp.p / 1e6) << " & "
+            << f3(rp.p / water_hammer(p, p.U)) << " & " << (q.ok ? f3(ours / 1e6) : std::string("--")) << " & "
+            << (q.ok ? f3(ours / water_hammer(p, q.v_contact)) : std::string("--")) << "\\\\\n";
+      }
+      tex << "\\bottomrule\\end{tabular}\n";
+    }
   }
   {
     std::ofstream tex(fs::path(out) / "events.tex");

@@ -53,9 +53,14 @@ target_link_libraries(slamsph_exact PUBLIC slamsph_core GSL::gsl)
 slamsph_warnings(slamsph_exact)
 
 # ---- CLI ---------------------------------------------------------------------------------------
+# the signal and data measures of the validation checks: a library of their own, unit-tested
+add_library(slamsph_measures STATIC ${CMAKE_SOURCE_DIR}/solver/app/validate_data.cpp)
+target_link_libraries(slamsph_measures PUBLIC slamsph_core)
+slamsph_warnings(slamsph_measures)
 file(GLOB SLAMSPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/app/*.cpp)
+list(REMOVE_ITEM SLAMSPH_APP_SOURCES ${CMAKE_SOURCE_DIR}/solver/app/validate_data.cpp)
 add_executable(slamsph ${SLAMSPH_APP_SOURCES})
-target_link_libraries(slamsph PRIVATE slamsph_core slamsph_exact)
+target_link_libraries(slamsph PRIVATE slamsph_measures slamsph_core slamsph_exact)
 slamsph_warnings(slamsph)
 
 # ---- tests -------------------------------------------------------------------------------------
@@ -67,7 +72,7 @@ file(GLOB SLAMSPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/
 foreach(src ${SLAMSPH_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE slamsph_core slamsph_exact Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE slamsph_measures slamsph_core slamsph_exact Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK SLAMSPH_SUITE="${name}" SLAMSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   slamsph_warnings(${name})
   add_test(NAME ${name} COMMAND ${name} --log_level=message)

@@ -189,17 +189,26 @@ Curve front_from_snapshots(const std::string& run_dir, int phase, double dx) {
 
 Curve box_average(const Curve& c, double w) {
   Curve out = c;
-  std::vector<double> cum(c.x.size() + 1, 0.0);  // running trapezoid integral of y (nan as zero)
-  for (std::size_t k = 0; k + 1 < c.x.size(); ++k) {
-    const double y0 = std::isnan(c.y[k]) ? 0.0 : c.y[k], y1 = std::isnan(c.y[k + 1]) ? 0.0 : c.y[k + 1];
-    cum[k + 1] = cum[k] + 0.5 * (y0 + y1) * std::max(c.x[k + 1] - c.x[k], 0.0);
-  }
-  std::size_t lo = 0, hi = 0;
-  for (std::size_t k = 0; k < c.x.size(); ++k) {
-    while (lo < k && c.x[lo] < c.x[k] - 0.5 * w) ++lo;
-    while (hi + 1 < c.x.size() && c.x[hi + 1] <= c.x[k] + 0.5 * w) ++hi;
-    const double span = c.x[hi] - c.x[lo];
-    out.y[k] = span > 0.0 ? (cum[hi] - cum[lo]) / span : (std::isnan(c.y[k]) ? 0.0 : c.y[k]);
+  const std::size_t n = c.x.size();
+  if (n < 2) return out;
+  auto y_at = [&](std::size_t k) { return std::isnan(c.y[k]) ? 0.0 : c.y[k]; };
+  std::vector<double> cum(n, 0.0);  // running trapezoid integral of y (nan as zero) at the samples
+  for (std::size_t k = 0; k + 1 < n; ++k) cum[k + 1] = cum[k] + 0.5 * (y_at(k) + y_at(k + 1)) * std::max(c.x[k + 1] - c.x[k], 0.0);
+  // the running integral of the linear interpolant at x in segment j (x_j <= x <= x_j+1)
+  auto integral = [&](std::size_t j, double x) {
+    const double dx = c.x[j + 1] - c.x[j];
+    if (dx <= 0.0) return cum[j];
+    const double yx = y_at(j) + (y_at(j + 1) - y_at(j)) * (x - c.x[j]) / dx;
+    return cum[j] + 0.5 * (y_at(j) + yx) * (x - c.x[j]);
+  };
+  // the box [x - w/2, x + w/2] clipped to the record, its ends interpolated (not snapped to samples, which
+  // could make it lopsided by a sample)
+  std::size_t j_lo = 0, j_hi = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = std::max(c.x[k] - 0.5 * w, c.x.front()), b = std::min(c.x[k] + 0.5 * w, c.x.back());
+    while (j_lo + 2 < n && c.x[j_lo + 1] <= a) ++j_lo;
+    while (j_hi + 2 < n && c.x[j_hi + 1] <= b) ++j_hi;
+    out.y[k] = b > a ? (integral(j_hi, b) - integral(j_lo, a)) / (b - a) : y_at(k);
   }
   return out;
 }
@@ -238,18 +247,25 @@ Pulse pulse(const Curve& c, Window w) {
   if (std::isnan(P.peak) || P.peak <= 0.0) return P;  // rise and width of a positive pulse only
   std::size_t ip = 0;
   while (ip < c.x.size() && c.x[ip] != P.x_peak) ++ip;
+  // No data before the first sample with data on the window (a probe still dry) or after the last one counts
+  // as zero gauge pressure; no data between samples with data (a gap: in a two-phase run, no particle of either
+  // phase within reach, not the atmosphere) leaves a crossing there undetermined (nan).
+  std::size_t k_first = c.x.size(), k_last = 0;
+  for (std::size_t k = 0; k < c.x.size(); ++k)
+    if (c.x[k] >= w.lo && c.x[k] <= w.hi && !std::isnan(c.y[k])) k_first = std::min(k_first, k), k_last = k;
+  auto in_gap = [&](std::size_t k) { return std::isnan(c.y[k]) && k > k_first && k < k_last; };
   auto y_at = [&](std::size_t k) { return std::isnan(c.y[k]) ? 0.0 : c.y[k]; };
   // the last upward crossing of `level` before the peak / the first downward one after it
   auto before = [&](double level) {
     for (std::size_t k = ip; k > 0; --k)
-      if (c.x[k - 1] < w.lo) return kNaN;
+      if (c.x[k - 1] < w.lo || in_gap(k - 1)) return kNaN;
       else if (y_at(k - 1) < level)
         return c.x[k - 1] + (c.x[k] - c.x[k - 1]) * (level - y_at(k - 1)) / (y_at(k) - y_at(k - 1));
     return kNaN;
   };
   auto after = [&](double level) {
     for (std::size_t k = ip; k + 1 < c.x.size(); ++k)
-      if (c.x[k + 1] > w.hi) return kNaN;
+      if (c.x[k + 1] > w.hi || in_gap(k + 1)) return kNaN;
       else if (y_at(k + 1) < level) return c.x[k] + (c.x[k + 1] - c.x[k]) * (y_at(k) - level) / (y_at(k) - y_at(k + 1));
     return kNaN;
   };

@@ -56,7 +56,8 @@ struct Window {
   double lo, hi;
 };
 //! Centred box average of y over a width `w` of x (nan counted as zero), at the curve's own abscissae:
-//! compares a sampled signal at the time resolution of a digitised reference.
+//! compares a sampled signal at the time resolution of a digitised reference. The mean of the linear
+//! interpolant over [x - w/2, x + w/2] clipped to the record (the box's ends interpolated).
 Curve box_average(const Curve& c, double w);
 //! Largest y on the window (nan values skipped) and its abscissa; nan,nan if there is none.
 void peak(const Curve& c, Window w, double& y_max, double& x_at);
@@ -65,8 +66,9 @@ void peak(const Curve& c, Window w, double& y_max, double& x_at);
 double impulse(const Curve& c, Window w);
 //! The shape of one pulse on a window: peak and its abscissa, impulse, 10-90 % rise time (the last
 //! crossings of 0.1 and 0.9 of the peak before it) and the width at half maximum (the crossings of
-//! half the peak around it), crossings interpolated linearly; nan where a crossing is not on the window
-//! or the peak is not positive.
+//! half the peak around it), crossings interpolated linearly; nan where a crossing is not on the window,
+//! falls in a gap of no data between samples with data (no data before the first or after the last sample
+//! with data counts as zero: a dry probe), or the peak is not positive.
 struct Pulse {
   double peak = 0, x_peak = 0, impulse = 0, rise = 0, fwhm = 0;
 };

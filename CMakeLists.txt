@@ -24,8 +24,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 # git sha stamped into every output (re-read at each build)
 add_custom_target(version_header
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/version.hpp
-          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp)
+          -DOUT_CPP=${CMAKE_BINARY_DIR}/generated/version.cpp -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp ${CMAKE_BINARY_DIR}/generated/version.cpp)
 
 function(slamsph_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
@@ -34,7 +34,7 @@ endfunction()
 # ---- core library: physics, numerics, harness --------------------------------------------------
 file(GLOB_RECURSE SLAMSPH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp)
 list(FILTER SLAMSPH_CORE_SOURCES EXCLUDE REGEX "/solver/app/")
-add_library(slamsph_core STATIC ${SLAMSPH_CORE_SOURCES})
+add_library(slamsph_core STATIC ${SLAMSPH_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/version.cpp)
 add_dependencies(slamsph_core version_header)
 target_include_directories(slamsph_core PUBLIC ${CMAKE_SOURCE_DIR}/solver ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(slamsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX GSL::gsl tomlplusplus::tomlplusplus

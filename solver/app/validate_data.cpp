@@ -23,6 +23,9 @@ namespace sph::app::validate {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// A probe sample without data (nan: no particle within reach) taken as zero gauge pressure.
+double gauge(double y) { return std::isnan(y) ? 0.0 : y; }
+
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> out;
   std::string item;
@@ -191,7 +194,7 @@ Curve box_average(const Curve& c, double w) {
   Curve out = c;
   const std::size_t n = c.x.size();
   if (n < 2) return out;
-  auto y_at = [&](std::size_t k) { return std::isnan(c.y[k]) ? 0.0 : c.y[k]; };
+  auto y_at = [&](std::size_t k) { return gauge(c.y[k]); };
   std::vector<double> cum(n, 0.0);  // running trapezoid integral of y (nan as zero) at the samples
   for (std::size_t k = 0; k + 1 < n; ++k) cum[k + 1] = cum[k] + 0.5 * (y_at(k) + y_at(k + 1)) * std::max(c.x[k + 1] - c.x[k], 0.0);
   // the running integral of the linear interpolant at x in segment j (x_j <= x <= x_j+1)
@@ -226,7 +229,7 @@ void peak(const Curve& c, Window w, double& y_max, double& x_at) {
 }
 
 double impulse(const Curve& c, Window w) {
-  auto y_at = [&](std::size_t k) { return std::isnan(c.y[k]) ? 0.0 : c.y[k]; };
+  auto y_at = [&](std::size_t k) { return gauge(c.y[k]); };
   double sum = 0.0;
   for (std::size_t k = 0; k + 1 < c.x.size(); ++k) {
     const double x0 = c.x[k], x1 = c.x[k + 1];
@@ -254,7 +257,7 @@ Pulse pulse(const Curve& c, Window w) {
   for (std::size_t k = 0; k < c.x.size(); ++k)
     if (c.x[k] >= w.lo && c.x[k] <= w.hi && !std::isnan(c.y[k])) k_first = std::min(k_first, k), k_last = k;
   auto in_gap = [&](std::size_t k) { return std::isnan(c.y[k]) && k > k_first && k < k_last; };
-  auto y_at = [&](std::size_t k) { return std::isnan(c.y[k]) ? 0.0 : c.y[k]; };
+  auto y_at = [&](std::size_t k) { return gauge(c.y[k]); };
   // the last upward crossing of `level` before the peak / the first downward one after it
   auto before = [&](double level) {
     for (std::size_t k = ip; k > 0; --k)
@@ -280,7 +283,7 @@ double noise_rms(const Curve& c, double x0, double width) {
   int n = 0;
   for (std::size_t k = 0; k < c.x.size(); ++k) {
     if (c.x[k] < x0) continue;
-    const double y = std::isnan(c.y[k]) ? 0.0 : c.y[k];
+    const double y = gauge(c.y[k]);
     s2 += (y - smooth.y[k]) * (y - smooth.y[k]);
     ++n;
   }
@@ -292,7 +295,7 @@ double rms_diff(const Curve& sim, const Curve& ref, Window w, int& used) {
   for (std::size_t k = 0; k < sim.x.size(); ++k)
     if (xs.empty() || sim.x[k] > xs.back()) {
       xs.push_back(sim.x[k]);
-      ys.push_back(std::isnan(sim.y[k]) ? 0.0 : sim.y[k]);
+      ys.push_back(gauge(sim.y[k]));
     }
   used = 0;
   if (xs.size() < 2) return kNaN;

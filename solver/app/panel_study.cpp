@@ -23,10 +23,13 @@
 #include <iostream>
 #include <map>
 
+#include <omp.h>
+
 #include "app/commands.hpp"
 #include "app/study_cli.hpp"
 #include "app/panel_study.hpp"
 #include "app/run_summary.hpp"
+#include "app/setup_check.hpp"
 #include "app/validate_data.hpp"
 #include "core/error.hpp"
 #include "harness/checks.hpp"
@@ -193,7 +196,7 @@ void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string
 }
 
 int run_panel_study(const Args& args) {
-  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point", "--rung"}, {"--list", "--collect", "--ladder"});
+  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point", "--rung"}, {"--list", "--collect", "--ladder", "--setup-only"});
   if (cli.help) {
     std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N] [--wall-time S]\n"
                  "  --list     print the study points, one per line\n"
@@ -203,7 +206,9 @@ int run_panel_study(const Args& args) {
                  "  --ladder   the resolution ladder of study.toml [ladder] instead (its point at every ladder.dx, from\n"
                  "             ladder.start_gap; --tier is not used): run the rungs not run yet, then collect them into OUT/ladder;\n"
                  "             with --collect only collect\n"
-                 "  --rung DX  run the ladder's rung at spacing DX [m] only (one of ladder.dx; OUT/<point>_dx<mm>mm)\n";
+                 "  --rung DX  run the ladder's rung at spacing DX [m] only (one of ladder.dx; OUT/<point>_dx<mm>mm)\n"
+                 "  --setup-only  build every point's initial state at this tier (or --point's), take no step, write nothing:\n"
+                 "             exit 0 when every point would start, 2 with the set-up error otherwise (--out not needed)\n";
     return 0;
   }
   const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
@@ -214,8 +219,25 @@ int run_panel_study(const Args& args) {
   const PanelStudy s = read_panel_study(dir, tier);
   if ((ladder || !rung.empty()) && !s.has_ladder) throw InputError(dir + "/study.toml has no [ladder] table (needed by --ladder and --rung)");
   if ((ladder || !rung.empty()) && (list || !point.empty())) throw InputError("--ladder and --rung go with neither --list nor --point");
+  auto unknown_point = [&]() {
+    std::string names;
+    for (const auto& p : s.points) names += (names.empty() ? "" : ", ") + p.name;
+    throw InputError("--point " + point + " is not a point of " + dir + "/study.toml (its points: " + names + ")");
+  };
   if (list) {
     for (const auto& p : s.points) std::cout << p.name << "\n";
+    return 0;
+  }
+  if (cli.flags.count("--setup-only")) {
+    if (cli.threads > 0) omp_set_num_threads(cli.threads);
+    int built = 0;
+    for (const auto& p : s.points)
+      if (point.empty() || p.name == point) {
+        const std::string built_state = check_setup(run::load_case(s.case_file, s.overrides(p)));
+        std::cout << "panel-study " << dir << " --tier " << tier << ": " << p.name << " sets up (" << built_state << ")" << std::endl;
+        ++built;
+      }
+    if (built == 0) unknown_point();
     return 0;
   }
   if (out.empty()) throw InputError("panel-study needs --out OUT");
@@ -249,9 +271,7 @@ int run_panel_study(const Args& args) {
         run_panel_point(s, p, out, cli);
         return 0;
       }
-    std::string names;
-    for (const auto& p : s.points) names += (names.empty() ? "" : ", ") + p.name;
-    throw InputError("--point " + point + " is not a point of " + dir + "/study.toml (its points: " + names + ")");
+    unknown_point();
   }
   if (!collect)
     for (const auto& p : s.points) run_panel_point(s, p, out, cli);

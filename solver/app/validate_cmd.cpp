@@ -12,7 +12,10 @@
 #include <map>
 #include <sstream>
 
+#include <omp.h>
+
 #include "app/commands.hpp"
+#include "app/setup_check.hpp"
 #include "app/study_cli.hpp"
 #include "app/validate_compare.hpp"
 #include "app/validate_data.hpp"
@@ -84,14 +87,17 @@ void only_keys(const toml::table& t, const std::string& where, const std::vector
 }  // namespace
 
 int run_validate_case(const Args& args) {
-  const StudyCli cli = parse_study_cli(args, "validate-case");
+  const StudyCli cli = parse_study_cli(args, "validate-case", {}, {"--setup-only"});
   if (cli.help) {
     std::cout << "usage: slamsph validate-case DIR [--tier default|paper] --out OUT [--threads N] [--wall-time S] [--quiet]\n"
                  "  runs DIR/case.toml at the tier of DIR/checks.toml into OUT/run (cached by configuration hash),\n"
-                 "  writes OUT/sim_*.dat, exp_*.dat, metrics.tex, run_info.tex and check records ($SLAMSPH_CHECK_DIR)\n";
+                 "  writes OUT/sim_*.dat, exp_*.dat, metrics.tex, run_info.tex and check records ($SLAMSPH_CHECK_DIR)\n"
+                 "  --setup-only: build the initial state of the case and of each [[compare]] variant at this tier, take no\n"
+                 "  step, write nothing (--out not needed): exit 0 when all would start, 2 with the set-up error otherwise\n";
     return 0;
   }
-  if (cli.out.empty()) throw InputError("usage: slamsph validate-case DIR --out OUT (see --help)");
+  const bool setup_only = cli.flags.count("--setup-only") > 0;
+  if (cli.out.empty() && !setup_only) throw InputError("usage: slamsph validate-case DIR --out OUT (see --help)");
   const std::string &dir = cli.dir, &out = cli.out, &tier = cli.tier;
   run::RunOptions opt = cli.run_options("");
   opt.quiet = cli.quiet;
@@ -139,6 +145,19 @@ int run_validate_case(const Args& args) {
     for (const auto& f : files)
       if (!std::ifstream(f)) throw InputError("series \"" + (*st)["name"].value_or(std::string("?")) + "\": data file " + f +
                                               " cannot be read (paths are relative to the repository root, where make validate runs)");
+  }
+  if (setup_only) {
+    if (cli.threads > 0) omp_set_num_threads(cli.threads);
+    const std::string where = "validate-case " + dir + " --tier " + tier;
+    const std::string built = check_setup(spec);
+    std::cout << where << ": the case sets up (" << built << ")" << std::endl;
+    for (const toml::table* ct : top.tables("compare")) {
+      std::vector<std::string> ov = overrides;
+      for (const auto& o : strings(*ct, "set", "compare")) ov.push_back(o);
+      const std::string variant = check_setup(run::load_case((fs::path(dir) / "case.toml").string(), ov));
+      std::cout << where << ": compare \"" << (*ct)["name"].value_or(std::string("?")) << "\" sets up (" << variant << ")" << std::endl;
+    }
+    return 0;
   }
   harness::CheckLog log(spec.id);
   if (const char* cd = std::getenv("SLAMSPH_CHECK_DIR")) fs::remove(fs::path(cd) / (spec.id + ".tsv"));  // fresh records

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
       std::string missing;
       for (const auto& e : expect)
         if (text.find(e) == std::string::npos) missing += (missing.empty() ? "" : ", ") + ("\"" + e + "\"");
-      log.holds(tag + "message names what, where and when", missing.empty(),
+      log.holds(tag + (want == 0 ? "output has the expected lines" : "message names what, where and when"), missing.empty(),
                 "the message must contain each of the expected strings" + (missing.empty() ? std::string() : "; missing " + missing));
       if (want == 3) {
         const std::string rj = slurp(dir / "run" / "run.json");

@@ -13,9 +13,12 @@
 #include <map>
 #include <sstream>
 
+#include <omp.h>
+
 #include "app/commands.hpp"
 #include "app/study_cli.hpp"
 #include "app/run_summary.hpp"
+#include "app/setup_check.hpp"
 #include "app/validate_data.hpp"
 #include "core/error.hpp"
 #include "harness/checks.hpp"
@@ -44,22 +47,35 @@ struct Metrics {
 
 using validate::noise_rms;
 
-//! Runs (or reuses) one configuration and measures it.
-Metrics run_and_measure(const std::string& case_file, const std::vector<std::string>& overrides, const fs::path& out,
-                        const StudyCli& cli, double noise_width) {
-  run::CaseSpec spec = run::load_case(case_file, overrides);
-  // the builder places water and plate on the particle lattice: water surface and plate bottom at
+//! The builder places water and plate on the particle lattice: the water surface and the plate bottom at t = 0.
+struct Lattice {
+  Real y_surface, y_bottom0;
+};
+Lattice lattice(const run::CaseSpec& spec) {
   const Real dx = spec.run.dx;
   const Real H = spec.geometry["water_depth"].value<double>().value();
   const Real gap = spec.geometry["gap"].value<double>().value();
   const Real y_surface = std::floor(H / dx + 1e-9) * dx;
-  const Real y_bottom0 = y_surface + std::floor(gap / dx + 1e-9) * dx;
+  return {y_surface, y_surface + std::floor(gap / dx + 1e-9) * dx};
+}
+
+//! One configuration of the study: the case with `overrides` and the centre probe on the plate's bottom.
+run::CaseSpec plate_spec(const std::string& case_file, const std::vector<std::string>& overrides) {
+  const run::CaseSpec spec = run::load_case(case_file, overrides);
   const Real W = spec.geometry["tank_width"].value<double>().value();
   char probe[96];
-  std::snprintf(probe, sizeof probe, "probe.centre.position=[%.17g, %.17g]", 0.5 * W, y_bottom0);
+  std::snprintf(probe, sizeof probe, "probe.centre.position=[%.17g, %.17g]", 0.5 * W, lattice(spec).y_bottom0);
   std::vector<std::string> ov = overrides;
   ov.push_back(probe);
-  spec = run::load_case(case_file, ov);
+  return run::load_case(case_file, ov);
+}
+
+//! Runs (or reuses) one configuration and measures it; with --setup-only, only builds its initial state.
+Metrics run_and_measure(const std::string& case_file, const std::vector<std::string>& overrides, const fs::path& out,
+                        const StudyCli& cli, double noise_width) {
+  const run::CaseSpec spec = plate_spec(case_file, overrides);
+  const Real dx = spec.run.dx;
+  const auto [y_surface, y_bottom0] = lattice(spec);
   const std::string hash = io::fnv1a_hex(run::resolved_text(spec));
   const bool cached = run::cached_run_status(out.string(), hash) == "completed";
   validate::mark_used(out.string());
@@ -181,13 +197,14 @@ void write_metrics(std::ofstream& o, const std::string& run, double l, double dx
 }  // namespace
 
 int run_flat_plate_study(const Args& args) {
-  const StudyCli cli = parse_study_cli(args, "flat-plate-study");
+  const StudyCli cli = parse_study_cli(args, "flat-plate-study", {}, {"--setup-only"});
   if (cli.help) {
     std::cout << "usage: slamsph flat-plate-study DIR --tier default|paper --out OUT [--threads N] [--wall-time S]\n"
-                 "  --wall-time S: the runs stop with a checkpoint S seconds after the start (exit 5); the same command continues them\n";
+                 "  --wall-time S: the runs stop with a checkpoint S seconds after the start (exit 5); the same command continues them\n"
+                 "  --setup-only: build the initial state of every run of the study at this tier, take no step, write nothing\n"
+                 "  (--out not needed): exit 0 when all would start, 2 with the set-up error otherwise\n";
     return 0;
   }
-  if (cli.out.empty()) throw InputError("usage: slamsph flat-plate-study DIR --tier default|paper --out OUT");
   const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
   const toml::table study = toml::parse_file((fs::path(dir) / "study.toml").string());
   io::TableReader top(study, "");
@@ -222,8 +239,6 @@ int run_flat_plate_study(const Args& args) {
   io::TableReader ck(*top.table("checks", true), "checks");
 
   const run::CaseSpec base = run::load_case(case_file, {});
-  harness::CheckLog log(base.id);
-  fs::create_directories(out);
   auto set_dx = [](double v) {
     char b[64];
     std::snprintf(b, sizeof b, "run.dx=%.17g", v);
@@ -241,6 +256,25 @@ int run_flat_plate_study(const Args& args) {
   const double l0 = base.geometry["plate_length"].value<double>().value();
   // the runs at (l0, dx) write snapshots at [fields].output_interval, in every part that uses them (one folder, one hash)
   auto snaps = [&](double l, double h) { return l == l0 && h == dx ? field_output : std::vector<std::string>{}; };
+  if (cli.flags.count("--setup-only")) {  // every configuration the parts below run, in their order
+    if (cli.threads > 0) omp_set_num_threads(cli.threads);
+    auto check = [&](const std::string& what, const std::vector<std::string>& ov) {
+      const std::string built = check_setup(plate_spec(case_file, ov));
+      std::cout << "flat-plate-study " << dir << " --tier " << tier << ": " << what << " sets up (" << built << ")" << std::endl;
+    };
+    check("air, l0", with({set_dx(dx)}, snaps(l0, dx)));
+    check("no air, l0", with(with({set_dx(dx)}, noair), snaps(l0, dx)));
+    for (double l : lengths) {
+      check("air, l = " + harness::fmt(l), with({set_dx(length_dx), set_l(l)}, snaps(l, length_dx)));
+      check("no air, l = " + harness::fmt(l), with(with({set_dx(length_dx), set_l(l)}, noair), snaps(l, length_dx)));
+    }
+    for (double h : ladder) check("ladder dx = " + harness::fmt(h), with({set_dx(h)}, snaps(l0, h)));
+    check("no shifting", with({set_dx(dx)}, shift_off));
+    return 0;
+  }
+  if (cli.out.empty()) throw InputError("usage: slamsph flat-plate-study DIR --tier default|paper --out OUT");
+  harness::CheckLog log(base.id);
+  fs::create_directories(out);
 
   {
     std::ofstream t(fs::path(out) / "tier.tex");

@@ -207,7 +207,8 @@ int run_panel_study(const Args& args) {
                  "             ladder.start_gap; --tier is not used): run the rungs not run yet, then collect them into OUT/ladder;\n"
                  "             with --collect only collect\n"
                  "  --rung DX  run the ladder's rung at spacing DX [m] only (one of ladder.dx; OUT/<point>_dx<mm>mm)\n"
-                 "  --setup-only  build every point's initial state at this tier (or --point's), take no step, write nothing:\n"
+                 "  --setup-only  build every point's initial state at this tier (or --point's; with --ladder every rung's,\n"
+                 "             with --rung that rung's), take no step, write nothing:\n"
                  "             exit 0 when every point would start, 2 with the set-up error otherwise (--out not needed)\n";
     return 0;
   }
@@ -228,34 +229,43 @@ int run_panel_study(const Args& args) {
     for (const auto& p : s.points) std::cout << p.name << "\n";
     return 0;
   }
+  // the spacing of the ladder's rung that --rung names (one of ladder.dx), or an InputError listing them
+  auto rung_dx = [&]() {
+    char* end = nullptr;
+    const double dx = std::strtod(rung.c_str(), &end);
+    const bool number = end != rung.c_str() && *end == '\0';
+    std::string allowed;
+    for (double d : s.ladder.dx) {
+      if (number && std::fabs(dx - d) <= 1e-9 * d) return d;
+      allowed += (allowed.empty() ? "" : ", ") + harness::fmt(d, 6);
+    }
+    throw InputError("--rung " + rung + " is not allowed (one of study.toml ladder.dx: " + allowed + " m)");
+  };
   if (cli.flags.count("--setup-only")) {
     if (cli.threads > 0) omp_set_num_threads(cli.threads);
+    auto check = [&](const PanelStudy& st, const PanelPoint& p, const std::string& what) {
+      const std::string built_state = check_setup(run::load_case(st.case_file, st.overrides(p)));
+      std::cout << "panel-study " << dir << " " << what << ": " << p.name << " sets up (" << built_state << ")" << std::endl;
+    };
+    if (ladder || !rung.empty()) {  // the ladder's rungs (or the one --rung names)
+      for (double d : rung.empty() ? s.ladder.dx : std::vector<double>{rung_dx()}) {
+        const PanelStudy r = rung_study(s, d);
+        check(r, r.points.front(), "ladder rung " + r.tier);
+      }
+      return 0;
+    }
     int built = 0;
     for (const auto& p : s.points)
-      if (point.empty() || p.name == point) {
-        const std::string built_state = check_setup(run::load_case(s.case_file, s.overrides(p)));
-        std::cout << "panel-study " << dir << " --tier " << tier << ": " << p.name << " sets up (" << built_state << ")" << std::endl;
-        ++built;
-      }
+      if (point.empty() || p.name == point) check(s, p, "--tier " + tier), ++built;
     if (built == 0) unknown_point();
     return 0;
   }
   if (out.empty()) throw InputError("panel-study needs --out OUT");
   fs::create_directories(out);
   if (!rung.empty()) {
-    char* end = nullptr;
-    const double dx = std::strtod(rung.c_str(), &end);
-    const bool number = end != rung.c_str() && *end == '\0';
-    std::string allowed;
-    for (double d : s.ladder.dx) {
-      if (number && std::fabs(dx - d) <= 1e-9 * d) {
-        const PanelStudy r = rung_study(s, d);
-        run_panel_point(r, r.points.front(), out, cli);
-        return 0;
-      }
-      allowed += (allowed.empty() ? "" : ", ") + harness::fmt(d, 6);
-    }
-    throw InputError("--rung " + rung + " is not allowed (one of study.toml ladder.dx: " + allowed + " m)");
+    const PanelStudy r = rung_study(s, rung_dx());
+    run_panel_point(r, r.points.front(), out, cli);
+    return 0;
   }
   if (ladder) {
     if (!collect)

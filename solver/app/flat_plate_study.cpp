@@ -13,8 +13,6 @@
 #include <map>
 #include <sstream>
 
-#include <omp.h>
-
 #include "app/commands.hpp"
 #include "app/study_cli.hpp"
 #include "app/run_summary.hpp"
@@ -70,7 +68,7 @@ run::CaseSpec plate_spec(const std::string& case_file, const std::vector<std::st
   return run::load_case(case_file, ov);
 }
 
-//! Runs (or reuses) one configuration and measures it; with --setup-only, only builds its initial state.
+//! Runs (or reuses) one configuration and measures it.
 Metrics run_and_measure(const std::string& case_file, const std::vector<std::string>& overrides, const fs::path& out,
                         const StudyCli& cli, double noise_width) {
   const run::CaseSpec spec = plate_spec(case_file, overrides);
@@ -257,7 +255,6 @@ int run_flat_plate_study(const Args& args) {
   // the runs at (l0, dx) write snapshots at [fields].output_interval, in every part that uses them (one folder, one hash)
   auto snaps = [&](double l, double h) { return l == l0 && h == dx ? field_output : std::vector<std::string>{}; };
   if (cli.flags.count("--setup-only")) {  // every configuration the parts below run, in their order
-    if (cli.threads > 0) omp_set_num_threads(cli.threads);
     auto check = [&](const std::string& what, const std::vector<std::string>& ov) {
       const std::string built = check_setup(plate_spec(case_file, ov));
       std::cout << "flat-plate-study " << dir << " --tier " << tier << ": " << what << " sets up (" << built << ")" << std::endl;

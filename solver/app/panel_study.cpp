@@ -23,8 +23,6 @@
 #include <iostream>
 #include <map>
 
-#include <omp.h>
-
 #include "app/commands.hpp"
 #include "app/study_cli.hpp"
 #include "app/panel_study.hpp"
@@ -242,7 +240,6 @@ int run_panel_study(const Args& args) {
     throw InputError("--rung " + rung + " is not allowed (one of study.toml ladder.dx: " + allowed + " m)");
   };
   if (cli.flags.count("--setup-only")) {
-    if (cli.threads > 0) omp_set_num_threads(cli.threads);
     auto check = [&](const PanelStudy& st, const PanelPoint& p, const std::string& what) {
       const std::string built_state = check_setup(run::load_case(st.case_file, st.overrides(p)));
       std::cout << "panel-study " << dir << " " << what << ": " << p.name << " sets up (" << built_state << ")" << std::endl;

@@ -15,8 +15,12 @@ template <int D>
 std::string check_setup_d(const run::CaseSpec& spec) {
   Scene<D> scene = cases::build_scene<D>(spec);
   for (const auto& p : spec.probes)  // a named probe point must be one of the builder's (as run_case requires)
-    if (!p.at.empty() && std::none_of(scene.points.begin(), scene.points.end(), [&](const auto& q) { return q.first == p.at; }))
-      throw InputError("probe \"" + p.name + "\": at = \"" + p.at + "\" is not a point of builder " + spec.builder);
+    if (!p.at.empty() && std::none_of(scene.points.begin(), scene.points.end(), [&](const auto& q) { return q.first == p.at; })) {
+      std::string names;
+      for (const auto& q : scene.points) names += (names.empty() ? "" : ", ") + q.first;
+      throw InputError("probe \"" + p.name + "\": at = \"" + p.at + "\" is not a point of builder " + spec.builder +
+                       " (its points: " + (names.empty() ? std::string("none") : names) + ")");
+    }
   const Simulation<D> sim(spec, std::move(scene));
   return std::to_string(sim.fluid().n_local) + " fluid and " + std::to_string(sim.walls().size()) + " wall particles at dx = " +
          std::to_string(spec.run.dx) + " m";

@@ -12,8 +12,6 @@
 #include <map>
 #include <sstream>
 
-#include <omp.h>
-
 #include "app/commands.hpp"
 #include "app/setup_check.hpp"
 #include "app/study_cli.hpp"
@@ -147,7 +145,6 @@ int run_validate_case(const Args& args) {
                                               " cannot be read (paths are relative to the repository root, where make validate runs)");
   }
   if (setup_only) {
-    if (cli.threads > 0) omp_set_num_threads(cli.threads);
     const std::string where = "validate-case " + dir + " --tier " + tier;
     const std::string built = check_setup(spec);
     std::cout << where << ": the case sets up (" << built << ")" << std::endl;

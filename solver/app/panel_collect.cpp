@@ -97,6 +97,15 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
     tr.th.push_back(row[bodies.col("theta")]);
     tr.vy.push_back(row[bodies.col("v_c")]);
   }
+  if (!tr.t.empty() && tr.t.front() > 0.0) {  // points.csv holds t = 0, bodies.csv starts after the first step
+    const auto& row0 = bodies.rows.front();
+    const double t1 = tr.t.front();
+    tr.t.insert(tr.t.begin(), 0.0);
+    tr.xc.insert(tr.xc.begin(), tr.xc.front() - t1 * row0[bodies.col("u_c")]);
+    tr.yc.insert(tr.yc.begin(), tr.yc.front() - t1 * tr.vy.front());
+    tr.th.insert(tr.th.begin(), tr.th.front() - t1 * row0[bodies.col("omega")]);
+    tr.vy.insert(tr.vy.begin(), tr.vy.front());
+  }
   r.t_contact = crossing_time(tr, pts.at("lowest"), y_s, t_skip);
   if (pts.count("bubble_2")) r.t_right_dent = crossing_time(tr, pts.at("bubble_2"), y_s, t_skip);
   r.t_left_corner = crossing_time(tr, pts.at("left_corner"), y_s, t_skip);
@@ -111,14 +120,23 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
   for (const auto& name : s.probes) {
     Curve c = validate::read_probe(probes_csv, name);
     for (auto& x : c.x) x += t_skip;
-    const validate::Window w{r.t_contact - PointResult::kPulseLead, 1e9};
+    const validate::Window w{r.t_contact - PointResult::kPulseLead, 1e300};  // opens kPulseLead before first contact
+    // a gap (the kernel sum of both phases below numerics.probe_min_kernel_sum) is a hole in the two-phase fluid, not the atmosphere: the
+    // integral measures bridge it (validate::bridge_gaps); the rise and width stay undetermined across it
+    const Curve bridged = validate::bridge_gaps(c);
     r.pulse[name] = validate::pulse(c, w);
-    r.noise[name] = validate::noise_rms(c, r.t_contact, s.noise_width);
+    r.pulse[name].impulse = validate::impulse(bridged, w);
+    r.noise[name] = validate::noise_rms(bridged, r.t_contact, s.noise_width);
+    r.gap[name] = validate::gap_time(c, w.lo);
     double peak_box, t_box;
-    validate::peak(validate::box_average(c, s.noise_width), w, peak_box, t_box);
+    validate::peak(validate::box_average(bridged, s.noise_width), w, peak_box, t_box);
     r.peak_box[name] = peak_box;
+    if (std::isnan(r.t_contact)) {  // no contact, no pulse window: nothing measured (not the whole record)
+      r.pulse[name] = Pulse{kNaN, kNaN, kNaN, kNaN, kNaN};
+      r.noise[name] = r.gap[name] = r.peak_box[name] = peak_box = kNaN;
+    }
     peaks << tag << " " << name << " " << r.pulse[name].peak << " " << r.pulse[name].x_peak << " " << r.pulse[name].impulse << " "
-          << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << " " << peak_box << "\n";
+          << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << " " << peak_box << " " << r.gap[name] << "\n";
     curves.push_back(c);
     ser << " p_" << name << "[Pa]";
   }
@@ -193,8 +211,10 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
   peaks << "# slamsph panel-study " << base.id << ", tier " << s.tier << ", git " << kGitSha
         << "\n# per point and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa]"
            " (RMS of p minus its box average over " << s.noise_width << " s, after first contact),"
-           " peak of that box average [Pa] (a single sample's peak at one probe is sensitive: this one less so)\n"
-        << "# point probe peak t_peak impulse rise fwhm noise peak_box\n";
+           " peak of that box average [Pa] (a single sample's peak at one probe is sensitive: this one less so),"
+           " time without data (fluid kernel sum below numerics.probe_min_kernel_sum) in the pulse window [s], bridged linearly"
+           " in the impulse, noise and box average\n"
+        << "# point probe peak t_peak impulse rise fwhm noise peak_box gap\n";
   for (const PanelPoint& p : s.points) {
     const fs::path dir = s.run_dir(out, p);
     const PointResult r = measure_panel_point(s, p, dir, out, p.name, peaks, p.name == s.base_point);
@@ -367,22 +387,36 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
       tex << " & " << (q.ok ? f3(largest / water_hammer(p, q.v_contact)) : std::string("--")) << "\\\\\n";
     }
     tex << "\\bottomrule\\end{tabular}\n";
+    std::string gaps;  // no particle of either phase within a probe's reach: bridged in the integral measures
+    for (const PanelPoint& p : s.points) {
+      const PointResult& q = res.at(p.name);
+      if (q.ok)
+        for (const auto& n : s.probes)
+          if (q.gap.at(n) > 0) gaps += std::string(gaps.empty() ? "" : "; ") + "\\texttt{" + harness::latex_escape(p.name) + "} " + n + " " + harness::fmt(1e3 * q.gap.at(n), 3) + "~ms";
+    }
+    tex << "\n\n\\medskip{\\raggedright\\footnotesize " << (gaps.empty() ? std::string("No probe lacks data (fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}) in its pulse window.")
+                                     : "Without data in the pulse window (the fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}: little or no fluid of either phase within reach, "
+                                       "bridged linearly in the impulse, noise and box average; rise and FWHM undetermined across it): " + gaps + ".")
+        << "\\par}\n";
   }
-  {  // the reference peaks on the same scale; the reference's speed at contact is taken to be its point's U
+  {  // the reference peaks on the same scale, the reference's speed at contact that of the study's inferred start (U at
+     // start_height) and a gravity-only fall, sqrt(U^2 + 2 g start_height): the kinematics the paper clock assumes
     std::ofstream tex(fs::path(out) / "references.tex");
     if (references.empty()) tex << "No reference peak is checked for this case.\n";
     else {
-      tex << "\\begin{tabular}{llrrrr}\\toprule point & probe & reference [MPa] & reference / $\\rho_0 c_0 U$ & this run [MPa] & "
+      tex << "\\begin{tabular}{llrrrr}\\toprule point & probe & reference [MPa] & reference / $\\rho_0 c_0 v_{c,\\mathrm{ref}}$ & this run [MPa] & "
              "this run / $\\rho_0 c_0 v_c$\\\\\\midrule\n";
       for (const ReferencePeak& rp : references) {
         const PanelPoint& p = *std::find_if(s.points.begin(), s.points.end(), [&](const PanelPoint& q) { return q.name == rp.point; });
         const PointResult& q = res.at(p.name);
         const double ours = peak_of(p.name, rp.probe);
         tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << harness::latex_escape(rp.probe) << " & " << f3(rp.p / 1e6) << " & "
-            << f3(rp.p / water_hammer(p, p.U)) << " & " << (q.ok ? f3(ours / 1e6) : std::string("--")) << " & "
+            << f3(rp.p / water_hammer(p, std::sqrt(p.U * p.U + 2.0 * s.g * s.start_height))) << " & " << (q.ok ? f3(ours / 1e6) : std::string("--")) << " & "
             << (q.ok ? f3(ours / water_hammer(p, q.v_contact)) : std::string("--")) << "\\\\\n";
       }
-      tex << "\\bottomrule\\end{tabular}\n";
+      tex << "\\bottomrule\\end{tabular}\n\n\\medskip{\\raggedright\\footnotesize $v_{c,\\mathrm{ref}} = \\sqrt{U^2 + 2 g h_0}$, $h_0$ = " << harness::fmt(1e3 * s.start_height, 4)
+          << "~mm: the reference's speed at contact inferred from its start (gravity only, as the paper clock assumes); "
+             "$v_c$: this run's measured speed at first contact.\\par}\n";
     }
   }
   {

@@ -71,6 +71,7 @@ struct PointResult {
   std::map<std::string, validate::Pulse> pulse;  //!< per probe
   std::map<std::string, double> noise;           //!< per probe, RMS of the fast content [Pa]
   std::map<std::string, double> peak_box;        //!< per probe, peak of the box average over noise_width [Pa]
+  std::map<std::string, double> gap;             //!< per probe, time without data bridged in the pulse window [s]
   //! trapped-air region: largest air area after the right dent closes it [m^2/m], largest mean air pressure [Pa]
   double V_max = kNaN, p_bubble_max = kNaN;
 };

@@ -277,6 +277,32 @@ Pulse pulse(const Curve& c, Window w) {
   return P;
 }
 
+Curve bridge_gaps(const Curve& c) {
+  Curve out = c;
+  std::size_t last = c.x.size();  // the last sample with data so far
+  for (std::size_t k = 0; k < c.x.size(); ++k) {
+    if (std::isnan(c.y[k])) continue;
+    if (last != c.x.size() && k > last + 1)
+      for (std::size_t j = last + 1; j < k; ++j) {
+        const double dx = c.x[k] - c.x[last];
+        out.y[j] = dx > 0.0 ? c.y[last] + (c.y[k] - c.y[last]) * (c.x[j] - c.x[last]) / dx : c.y[last];
+      }
+    last = k;
+  }
+  return out;
+}
+
+double gap_time(const Curve& c, double x0) {
+  double sum = 0.0;
+  std::size_t last = c.x.size();
+  for (std::size_t k = 0; k < c.x.size(); ++k) {
+    if (std::isnan(c.y[k])) continue;
+    if (last != c.x.size() && k > last + 1) sum += std::max(0.0, c.x[k] - std::max(c.x[last], x0));
+    last = k;
+  }
+  return sum;
+}
+
 double noise_rms(const Curve& c, double x0, double width) {
   const Curve smooth = box_average(c, width);
   double s2 = 0;

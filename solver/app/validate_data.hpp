@@ -73,6 +73,15 @@ struct Pulse {
   double peak = 0, x_peak = 0, impulse = 0, rise = 0, fwhm = 0;
 };
 Pulse pulse(const Curve& c, Window w);
+//! A two-phase run's probe record with its gaps bridged, for the integral measures (impulse, box average, noise):
+//! a sample without data between two samples with data (the fluid kernel sum below the run's threshold: little or no fluid, a hole in
+//! the fluid, not the atmosphere) takes the linear interpolation of its two neighbours with data; no data
+//! before the first or after the last sample with data stays nan (a dry probe: zero gauge in the measures).
+//! A water-only run's gap is a dry probe (zero gauge): do not bridge it.
+Curve bridge_gaps(const Curve& c);
+//! Time spanned by the gaps of c (runs of samples without data between samples with data) on x >= x0:
+//! from the last sample with data before a gap to the first after it.
+double gap_time(const Curve& c, double x0);
 //! RMS over x >= x0 of y - box_average(y, width) (nan as zero): the content of the signal faster than 1/width.
 double noise_rms(const Curve& c, double x0, double width);
 //! RMS of sim(x_k) - ref(x_k) over the reference points x_k in the window that lie inside the

@@ -121,9 +121,10 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
     Curve c = validate::read_probe(probes_csv, name);
     for (auto& x : c.x) x += t_skip;
     const validate::Window w{r.t_contact - PointResult::kPulseLead, 1e300};  // opens kPulseLead before first contact
-    // a gap (the kernel sum of both phases below numerics.probe_min_kernel_sum) is a hole in the two-phase fluid, not the atmosphere: the
-    // integral measures bridge it (validate::bridge_gaps); the rise and width stay undetermined across it
-    const Curve bridged = validate::bridge_gaps(c);
+    // a gap (the kernel sum of both phases below numerics.probe_min_kernel_sum) is a hole in the two-phase fluid, not the
+    // atmosphere: the integral measures bridge one no longer than the box width (below the resolution the signals are
+    // compared at), a longer one stays zero gauge; both are reported; the rise and width stay undetermined across a gap
+    const Curve bridged = validate::bridge_gaps(c, s.noise_width);
     r.pulse[name] = validate::pulse(c, w);
     r.pulse[name].impulse = validate::impulse(bridged, w);
     r.noise[name] = validate::noise_rms(bridged, r.t_contact, s.noise_width);
@@ -212,8 +213,8 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
         << "\n# per point and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa]"
            " (RMS of p minus its box average over " << s.noise_width << " s, after first contact),"
            " peak of that box average [Pa] (a single sample's peak at one probe is sensitive: this one less so),"
-           " time without data (fluid kernel sum below numerics.probe_min_kernel_sum) in the pulse window [s], bridged linearly"
-           " in the impulse, noise and box average\n"
+           " time without data (fluid kernel sum below numerics.probe_min_kernel_sum) in the pulse window [s]; a gap up to the"
+           " box width long is bridged linearly in the impulse, noise and box average, a longer one read as zero gauge\n"
         << "# point probe peak t_peak impulse rise fwhm noise peak_box gap\n";
   for (const PanelPoint& p : s.points) {
     const fs::path dir = s.run_dir(out, p);
@@ -396,7 +397,8 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
     }
     tex << "\n\n\\medskip{\\raggedright\\footnotesize " << (gaps.empty() ? std::string("No probe lacks data (fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}) in its pulse window.")
                                      : "Without data in the pulse window (the fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}: little or no fluid of either phase within reach, "
-                                       "bridged linearly in the impulse, noise and box average; rise and FWHM undetermined across it): " + gaps + ".")
+                                       "bridged linearly in the impulse, noise and box average when at most the box width long, read as zero gauge when longer; "
+                                       "rise and FWHM undetermined across it): " + gaps + ".")
         << "\\par}\n";
   }
   {  // the reference peaks on the same scale, the reference's speed at contact that of the study's inferred start (U at

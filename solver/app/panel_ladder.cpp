@@ -44,7 +44,7 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   peaks << "# slamsph panel-study " << base.id << " resolution ladder, point " << L.point << ", start " << L.start_gap << " m, git " << kGitSha
         << "\n# per rung and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa],"
            " peak of the box average over " << s.noise_width << " s [Pa], time without data in the pulse window [s] (bridged linearly in"
-           " the impulse, noise and box average)\n# rung probe peak t_peak impulse rise fwhm noise peak_box gap\n";
+           " the impulse, noise and box average when at most the box width long, else zero gauge)\n# rung probe peak t_peak impulse rise fwhm noise peak_box gap\n";
   std::vector<double> dx;
   std::vector<PointResult> res;
   for (double d : L.dx) {
@@ -132,7 +132,8 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
         if (res[k].gap.at(pn) > 0) gaps += std::string(gaps.empty() ? "" : "; ") + harness::fmt(1e3 * dx[k], 3) + "~mm " + pn + " " + harness::fmt(1e3 * res[k].gap.at(pn), 3) + "~ms";
   notes << " " << (gaps.empty() ? std::string("No probe of any rung lacks data in its pulse window.")
                                 : "Without data in the pulse window (the fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}: little or no fluid of either phase within reach, bridged "
-                                  "linearly in the impulse, noise and box average; rise and FWHM undetermined across it): " + gaps + ".")
+                                  "linearly in the impulse, noise and box average when at most the box width long, read as zero gauge when longer; "
+                                  "rise and FWHM undetermined across it): " + gaps + ".")
         << "\n";
   std::ofstream info(ldir / "ladder_info.tex");
   info << "Point \\texttt{" << harness::latex_escape(L.point) << "} at $\\Delta x$ =";

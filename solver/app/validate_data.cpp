@@ -277,12 +277,12 @@ Pulse pulse(const Curve& c, Window w) {
   return P;
 }
 
-Curve bridge_gaps(const Curve& c) {
+Curve bridge_gaps(const Curve& c, double max_gap) {
   Curve out = c;
   std::size_t last = c.x.size();  // the last sample with data so far
   for (std::size_t k = 0; k < c.x.size(); ++k) {
     if (std::isnan(c.y[k])) continue;
-    if (last != c.x.size() && k > last + 1)
+    if (last != c.x.size() && k > last + 1 && c.x[k] - c.x[last] <= max_gap)
       for (std::size_t j = last + 1; j < k; ++j) {
         const double dx = c.x[k] - c.x[last];
         out.y[j] = dx > 0.0 ? c.y[last] + (c.y[k] - c.y[last]) * (c.x[j] - c.x[last]) / dx : c.y[last];

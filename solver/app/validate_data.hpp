@@ -77,8 +77,9 @@ Pulse pulse(const Curve& c, Window w);
 //! a sample without data between two samples with data (the fluid kernel sum below the run's threshold: little or no fluid, a hole in
 //! the fluid, not the atmosphere) takes the linear interpolation of its two neighbours with data; no data
 //! before the first or after the last sample with data stays nan (a dry probe: zero gauge in the measures).
-//! A water-only run's gap is a dry probe (zero gauge): do not bridge it.
-Curve bridge_gaps(const Curve& c);
+//! Only gaps up to max_gap long (in x) are bridged: a longer one is missing data that no interpolation restores, and
+//! stays nan (zero gauge in the measures; report it). A water-only run's gap is a dry probe (zero gauge): do not bridge it.
+Curve bridge_gaps(const Curve& c, double max_gap);
 //! Time spanned by the gaps of c (runs of samples without data between samples with data) on x >= x0:
 //! from the last sample with data before a gap to the first after it.
 double gap_time(const Curve& c, double x0);

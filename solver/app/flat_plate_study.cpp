@@ -328,9 +328,14 @@ int run_flat_plate_study(const Args& args) {
   std::ofstream gt(fs::path(out) / "ladder.dat");
   write_metrics_header(gt, "resolution ladder with air");
   std::vector<double> Fp, Pp, Im;
+  std::string starts;  // what differs between the rungs besides dx (session 16 audit): the snapped start, the time after impact
   for (double h : ladder) {
     const Metrics m = run_and_measure(case_file, with({set_dx(h)}, snaps(l0, h)), run_dir(true, l0, h), cli, noise_width);
     write_metrics(gt, "air", l0, h, m);
+    const run::CaseSpec rs = plate_spec(case_file, with({set_dx(h)}, snaps(l0, h)));
+    const Lattice lat = lattice(rs);
+    starts += std::string(starts.empty() ? "" : "; ") + harness::fmt(1e3 * h, 3) + "~mm: gap " + harness::fmt(1e3 * (lat.y_bottom0 - lat.y_surface), 3) +
+              "~mm, " + harness::fmt(1e3 * (rs.run.t_end - m.t0), 3) + "~ms after impact, force peak at " + harness::fmt(1e3 * (m.t_F - m.t0), 3) + "~ms";
     Fp.push_back(m.F_peak);
     Pp.push_back(m.p_peak);
     Im.push_back(m.impulse);
@@ -343,7 +348,10 @@ int run_flat_plate_study(const Args& args) {
             << (rg.diverging ? std::string("diverging") : harness::fmt(rg.order, 3) + (rg.oscillatory ? " (oscillatory)" : "")) << " & "
             << (std::isfinite(rg.gci_fine) ? harness::fmt(100 * rg.gci_fine, 3) + "\\,\\%" : std::string("--")) << "\\\\\n";
   }
-  gci_out << "\\hline\\end{tabular}\n";
+  gci_out << "\\hline\\end{tabular}\n\n\\medskip{\\raggedright\\footnotesize \\textbf{Not a clean grid-convergence study} (found in session 16): "
+             "the builder snaps the plate's start gap to the lattice and the peaks and impulse are taken over the whole run, so the rungs "
+             "differ in more than $\\Delta x$ (" << starts << "; times from the impact instant $t_0$). The orders and GCIs above are "
+             "reported as computed, not as evidence of convergence.\\par}\n";
   // 4. what the particle shifting changes (issue 5): the air run at the tier's dx without it (reported)
   {
     const Metrics off = run_and_measure(case_file, with({set_dx(dx)}, shift_off), fs::path(out) / ("air_noshift_dx" + harness::fmt(dx, 4)),

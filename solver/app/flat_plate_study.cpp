@@ -212,6 +212,10 @@ int run_flat_plate_study(const Args& args) {
   const double dx = tr.real("dx", std::nullopt, 1e-5, 1);
   const double length_dx = tr.real("length_dx", std::nullopt, 1e-5, 1);
   const std::vector<double> ladder = tr.reals("ladder", std::nullopt, 3, 1e-5, 1);
+  for (std::size_t k = 1; k < ladder.size(); ++k)  // the Richardson extrapolation takes the rungs coarse to fine
+    if (!(ladder[k] < ladder[k - 1]))
+      throw InputError("study.toml: tiers." + tier + ".ladder must decrease (coarse to fine): " + harness::fmt(ladder[k], 6) + " m after " +
+                       harness::fmt(ladder[k - 1], 6) + " m");
   top.table("lengths", true);  // [lengths] and [noair] are read directly below; mark them as known
   top.table("noair", true);
   top.table("shifting_effect", true);

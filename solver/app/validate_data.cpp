@@ -66,8 +66,11 @@ Table read_table(const std::string& path) {
     }
     if (f.size() < t.names.size()) continue;  // a truncated last line of a killed run
     std::vector<double> row;
-    for (std::size_t k = 0; k < t.names.size(); ++k)  // text cells (e.g. a body name) read as NaN
-      row.push_back(k < f.size() ? std::strtod(f[k].c_str(), nullptr) : kNaN);
+    for (std::size_t k = 0; k < t.names.size(); ++k) {  // text cells (e.g. a body name) and empty cells read as NaN
+      char* end = nullptr;
+      const double v = std::strtod(f[k].c_str(), &end);
+      row.push_back(end == f[k].c_str() ? kNaN : v);
+    }
     for (std::size_t k = 0; k < t.names.size(); ++k)
       if (f[k] == "nan" || f[k] == "-nan") row[k] = kNaN;
     t.rows.push_back(std::move(row));

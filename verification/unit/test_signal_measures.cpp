@@ -3,7 +3,7 @@
 //! peak, impulse, the pulse's 10-90 % rise and width at half maximum, the box average, the noise RMS and the
 //! RMS difference, against a sampled triangle pulse whose measures are known in closed form; and the rule for
 //! samples without data (a dry probe before or after the signal counts as zero gauge, a gap inside it leaves a
-//! crossing there undetermined).
+//! crossing there undetermined); and the bridging of short gaps for a two-phase record.
 #define BOOST_TEST_MODULE signal_measures
 #include <cmath>
 #include <limits>
@@ -73,6 +73,28 @@ BOOST_AUTO_TEST_CASE(no_data) {
   SPH_CHECK(log().near_rel("gap in the rise: width at half maximum [s]", g.fwhm, 0.5 * (t_b - t_a), 1e-9,
                            "both half-maximum crossings lie between the gap and the end: still 0.5 ms"));
   SPH_CHECK(log().near_rel("gap in the rise: peak [Pa]", g.peak, P, 1e-12, "samples without data are skipped by the peak"));
+}
+
+BOOST_AUTO_TEST_CASE(bridged_gaps) {
+  // a two-phase record's gap (no fluid within reach) bridged linearly when at most max_gap long: exact on the
+  // triangle's linear flanks, so the impulse is the triangle's again; a longer gap and the dry ends stay nan
+  v::Curve c = sampled(triangle);
+  for (std::size_t k = 0; k < c.x.size(); ++k)
+    if ((c.x[k] > 0.6e-3 && c.x[k] < 0.65e-3) || c.x[k] < t_a - 0.5 * dt) c.y[k] = kNaN;
+  const v::Curve b = v::bridge_gaps(c, 0.1e-3);
+  SPH_CHECK(log().near_rel("bridged gap: impulse [Pa s]", v::impulse(b, kAll), 0.5 * P * (t_b - t_a), 1e-9,
+                           "the gap 0.60-0.65 ms lies on the linear rise: bridged, the triangle's 50 Pa s exactly"));
+  SPH_CHECK(log().holds("bridged gap: the dry start stays without data", std::isnan(b.y[0]),
+                        "no data before the first sample with data is a dry probe, not a gap: not bridged"));
+  SPH_CHECK(log().near("gap time [s]", v::gap_time(c, 0.0), 0.05e-3, 1e-12,
+                       "from the last sample with data before the gap (0.60 ms) to the first after it (0.65 ms): 0.05 ms; the dry start is no gap"));
+  SPH_CHECK(log().near("gap time from x0 inside the gap [s]", v::gap_time(c, 0.62e-3), 0.03e-3, 1e-12,
+                       "counted from x0 = 0.62 ms to 0.65 ms: 0.03 ms"));
+  const v::Curve n = v::bridge_gaps(c, 0.04e-3);
+  SPH_CHECK(log().near_rel("gap longer than max_gap: impulse [Pa s]", v::impulse(n, kAll), v::impulse(c, kAll), 1e-12,
+                           "a 0.05 ms gap with max_gap 0.04 ms is not bridged: the same impulse as the record with the gap read as zero"));
+  SPH_CHECK(log().holds("gap longer than max_gap: impulse below the triangle's", v::impulse(n, kAll) < 0.5 * P * (t_b - t_a) - 1.0,
+                        "the unbridged gap reads as zero gauge on the rise (20-30 % of the peak over 0.05 ms, about 1.25 Pa s less)"));
 }
 
 BOOST_AUTO_TEST_CASE(averages_and_differences) {

@@ -57,20 +57,15 @@ Lattice lattice(const run::CaseSpec& spec) {
   return {y_surface, y_surface + std::floor(gap / dx + 1e-9) * dx};
 }
 
-//! One configuration of the study: the case with `overrides` and the centre probe on the plate's bottom.
+//! One configuration of the study: the case with `overrides` (its centre probe is the builder's point "lowest", the
+//! centre of the plate's bottom face wherever the lattice puts the plate).
 run::CaseSpec plate_spec(const std::string& case_file, const std::vector<std::string>& overrides) {
-  const run::CaseSpec spec = run::load_case(case_file, overrides);
-  const Real W = spec.geometry["tank_width"].value<double>().value();
-  char probe[96];
-  std::snprintf(probe, sizeof probe, "probe.centre.position=[%.17g, %.17g]", 0.5 * W, lattice(spec).y_bottom0);
-  std::vector<std::string> ov = overrides;
-  ov.push_back(probe);
-  return run::load_case(case_file, ov);
+  return run::load_case(case_file, overrides);
 }
 
 //! Runs (or reuses) one configuration and measures it.
 Metrics run_and_measure(const std::string& case_file, const std::vector<std::string>& overrides, const fs::path& out,
-                        const StudyCli& cli, double noise_width) {
+                        const StudyCli& cli, double noise_width, double impulse_after) {
   const run::CaseSpec spec = plate_spec(case_file, overrides);
   const Real dx = spec.run.dx;
   const auto [y_surface, y_bottom0] = lattice(spec);
@@ -98,29 +93,19 @@ Metrics run_and_measure(const std::string& case_file, const std::vector<std::str
       m.t0 = t_a + (t_b - t_a) * b0 / (b0 - b1);
     }
   }
-  m.F_peak = -1e300;
-  for (const auto& r : bodies.rows)
-    if (r[static_cast<std::size_t>(c_F)] > m.F_peak) { m.F_peak = r[static_cast<std::size_t>(c_F)]; m.t_F = r[static_cast<std::size_t>(c_t)]; }
-  m.impulse = 0;
-  for (std::size_t i = 1; i < bodies.rows.size(); ++i)  // trapezoid over the whole run [N s]
-    m.impulse += 0.5 * (bodies.rows[i][static_cast<std::size_t>(c_F)] + bodies.rows[i - 1][static_cast<std::size_t>(c_F)]) *
-                 (bodies.rows[i][static_cast<std::size_t>(c_t)] - bodies.rows[i - 1][static_cast<std::size_t>(c_t)]);
-  // FWHM and 10-90 % rise of the force pulse around its peak
-  auto crossing = [&](double level, bool before) -> double {
-    std::size_t ip = 0;
-    for (std::size_t i = 0; i < bodies.rows.size(); ++i)
-      if (bodies.rows[i][static_cast<std::size_t>(c_t)] == m.t_F) ip = i;
-    if (before) {
-      for (std::size_t i = ip; i > 0; --i)
-        if (bodies.rows[i - 1][static_cast<std::size_t>(c_F)] < level) return bodies.rows[i - 1][static_cast<std::size_t>(c_t)];
-    } else {
-      for (std::size_t i = ip; i < bodies.rows.size(); ++i)
-        if (bodies.rows[i][static_cast<std::size_t>(c_F)] < level) return bodies.rows[i][static_cast<std::size_t>(c_t)];
-    }
-    return NAN;
-  };
-  m.fwhm = crossing(0.5 * m.F_peak, false) - crossing(0.5 * m.F_peak, true);
-  m.rise = crossing(0.9 * m.F_peak, true) - crossing(0.1 * m.F_peak, true);
+  // the force pulse: peak, 10-90 % rise and FWHM (crossings interpolated, validate::pulse), the impulse from the
+  // start to impulse_after past the impact instant (the same time after impact in every run of the study)
+  validate::Curve F;
+  for (const auto& r : bodies.rows) F.x.push_back(r[c_t]), F.y.push_back(r[c_F]);
+  const validate::Pulse P = validate::pulse(F, {-1e300, 1e300});
+  m.F_peak = P.peak;
+  m.t_F = P.x_peak;
+  m.fwhm = P.fwhm;
+  m.rise = P.rise;
+  if (!(m.t0 + impulse_after <= spec.run.t_end))
+    throw InputError("study.toml: study.impulse_after_impact = " + harness::fmt(impulse_after, 6) + " s runs past the end of " + out.string() +
+                     " (impact at " + harness::fmt(m.t0, 6) + " s, t_end = " + harness::fmt(spec.run.t_end, 6) + " s)");
+  m.impulse = validate::impulse(F, {0.0, m.t0 + impulse_after});
   const std::size_t c_pt = probes.col("t"), c_pc = probes.col("p_centre");
   m.p_peak = -1e300;
   for (const auto& r : probes.rows)
@@ -135,8 +120,7 @@ Metrics run_and_measure(const std::string& case_file, const std::vector<std::str
       if (r[static_cast<std::size_t>(c_dt)] < m.t0) m.air_speed = std::max(m.air_speed, r[static_cast<std::size_t>(c_ua)]);
   }
   {
-    validate::Curve F, p;
-    for (const auto& r : bodies.rows) F.x.push_back(r[c_t]), F.y.push_back(r[c_F]);
+    validate::Curve p;
     for (const auto& r : probes.rows) p.x.push_back(r[c_pt]), p.y.push_back(r[c_pc]);
     m.F_noise = noise_rms(F, m.t0, noise_width);
     m.p_noise = noise_rms(p, m.t0, noise_width);
@@ -216,6 +200,13 @@ int run_flat_plate_study(const Args& args) {
     if (!(ladder[k] < ladder[k - 1]))
       throw InputError("study.toml: tiers." + tier + ".ladder must decrease (coarse to fine): " + harness::fmt(ladder[k], 6) + " m after " +
                        harness::fmt(ladder[k - 1], 6) + " m");
+  // one start gap on every rung (the builder snaps the gap to the lattice: it must be a whole number of every dx)
+  const double ladder_gap = tr.real("ladder_gap", std::nullopt, 1e-5, 1);
+  for (double h : ladder)
+    if (std::fabs(ladder_gap / h - std::round(ladder_gap / h)) > 1e-6)
+      throw InputError("study.toml: tiers." + tier + ".ladder_gap = " + harness::fmt(ladder_gap, 6) + " m is not a whole number of the ladder's dx = " +
+                       harness::fmt(h, 6) + " m (every rung must start from the same gap)");
+  const double impulse_after = io::TableReader(*top.table("study", true), "study").real("impulse_after_impact", std::nullopt, 0.0, 1.0);
   top.table("lengths", true);  // [lengths] and [noair] are read directly below; mark them as known
   top.table("noair", true);
   top.table("shifting_effect", true);
@@ -251,6 +242,11 @@ int run_flat_plate_study(const Args& args) {
     std::snprintf(b, sizeof b, "geometry.plate_length=%.17g", v);
     return std::string(b);
   };
+  auto set_gap = [](double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "geometry.gap=%.17g", v);
+    return std::string(b);
+  };
   auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
@@ -269,7 +265,7 @@ int run_flat_plate_study(const Args& args) {
       check("air, l = " + harness::fmt(l), with({set_dx(length_dx), set_l(l)}, snaps(l, length_dx)));
       check("no air, l = " + harness::fmt(l), with(with({set_dx(length_dx), set_l(l)}, noair), snaps(l, length_dx)));
     }
-    for (double h : ladder) check("ladder dx = " + harness::fmt(h), with({set_dx(h)}, snaps(l0, h)));
+    for (double h : ladder) check("ladder dx = " + harness::fmt(h), with({set_dx(h), set_gap(ladder_gap)}, snaps(l0, h)));
     check("no shifting", with({set_dx(dx)}, shift_off));
     return 0;
   }
@@ -291,8 +287,8 @@ int run_flat_plate_study(const Args& args) {
   auto run_dir = [&](bool with_air, double l, double h) {
     return fs::path(out) / ((with_air ? "air" : "noair") + std::string("_l") + harness::fmt(l, 4) + "_dx" + harness::fmt(h, 4));
   };
-  const Metrics air = run_and_measure(case_file, with({set_dx(dx)}, snaps(l0, dx)), run_dir(true, l0, dx), cli, noise_width);
-  const Metrics dry = run_and_measure(case_file, with(with({set_dx(dx)}, noair), snaps(l0, dx)), run_dir(false, l0, dx), cli, noise_width);
+  const Metrics air = run_and_measure(case_file, with({set_dx(dx)}, snaps(l0, dx)), run_dir(true, l0, dx), cli, noise_width, impulse_after);
+  const Metrics dry = run_and_measure(case_file, with(with({set_dx(dx)}, noair), snaps(l0, dx)), run_dir(false, l0, dx), cli, noise_width, impulse_after);
   write_fields(run_dir(true, l0, dx), air.t0, field_times, base, fs::path(out) / "field_air_");
   write_fields(run_dir(false, l0, dx), dry.t0, field_times, base, fs::path(out) / "field_noair_");
   write_metrics(mt, "air", l0, dx, air);
@@ -308,9 +304,9 @@ int run_flat_plate_study(const Args& args) {
   std::vector<double> F_air, F_dry, reduction;
   for (double l : lengths) {
     const Metrics a = run_and_measure(case_file, with({set_dx(length_dx), set_l(l)}, snaps(l, length_dx)), run_dir(true, l, length_dx),
-                                      cli, noise_width);
+                                      cli, noise_width, impulse_after);
     const Metrics d = run_and_measure(case_file, with(with({set_dx(length_dx), set_l(l)}, noair), snaps(l, length_dx)),
-                                      run_dir(false, l, length_dx), cli, noise_width);
+                                      run_dir(false, l, length_dx), cli, noise_width, impulse_after);
     write_metrics(lt, "air", l, length_dx, a);
     write_metrics(lt, "noair", l, length_dx, d);
     F_air.push_back(a.F_peak);
@@ -332,14 +328,18 @@ int run_flat_plate_study(const Args& args) {
   std::ofstream gt(fs::path(out) / "ladder.dat");
   write_metrics_header(gt, "resolution ladder with air");
   std::vector<double> Fp, Pp, Im;
-  std::string starts;  // what differs between the rungs besides dx (session 16 audit): the snapped start, the time after impact
+  std::string starts;  // each rung's start gap (on the lattice), impact instant and force-peak time: what the rungs share
+  const double gap0 = base.geometry["gap"].value<double>().value();
   for (double h : ladder) {
-    const Metrics m = run_and_measure(case_file, with({set_dx(h)}, snaps(l0, h)), run_dir(true, l0, h), cli, noise_width);
+    // the ladder's own start gap (a whole number of every dx); a rung whose gap is the case's shares its folder
+    const std::vector<std::string> ov = with({set_dx(h), set_gap(ladder_gap)}, snaps(l0, h));
+    const fs::path rd = ladder_gap == gap0 ? run_dir(true, l0, h) : fs::path(run_dir(true, l0, h).string() + "_gap" + harness::fmt(ladder_gap, 4));
+    const Metrics m = run_and_measure(case_file, ov, rd, cli, noise_width, impulse_after);
     write_metrics(gt, "air", l0, h, m);
-    const run::CaseSpec rs = plate_spec(case_file, with({set_dx(h)}, snaps(l0, h)));
-    const Lattice lat = lattice(rs);
+    const Lattice lat = lattice(plate_spec(case_file, ov));
     starts += std::string(starts.empty() ? "" : "; ") + harness::fmt(1e3 * h, 3) + "~mm: gap " + harness::fmt(1e3 * (lat.y_bottom0 - lat.y_surface), 3) +
-              "~mm, " + harness::fmt(1e3 * (rs.run.t_end - m.t0), 3) + "~ms after impact, force peak at " + harness::fmt(1e3 * (m.t_F - m.t0), 3) + "~ms";
+              "~mm, impact at " + harness::fmt(1e3 * m.t0, 3) + "~ms, force peak at $t_0" + (m.t_F < m.t0 ? "-" : "+") +
+              harness::fmt(1e3 * std::fabs(m.t_F - m.t0), 3) + "$~ms";
     Fp.push_back(m.F_peak);
     Pp.push_back(m.p_peak);
     Im.push_back(m.impulse);
@@ -352,14 +352,14 @@ int run_flat_plate_study(const Args& args) {
             << (rg.diverging ? std::string("diverging") : harness::fmt(rg.order, 3) + (rg.oscillatory ? " (oscillatory)" : "")) << " & "
             << (std::isfinite(rg.gci_fine) ? harness::fmt(100 * rg.gci_fine, 3) + "\\,\\%" : std::string("--")) << "\\\\\n";
   }
-  gci_out << "\\hline\\end{tabular}\n\n\\medskip{\\raggedright\\footnotesize \\textbf{Not a clean grid-convergence study} (found in session 16): "
-             "the builder snaps the plate's start gap to the lattice and the peaks and impulse are taken over the whole run, so the rungs "
-             "differ in more than $\\Delta x$ (" << starts << "; times from the impact instant $t_0$). The orders and GCIs above are "
-             "reported as computed, not as evidence of convergence.\\par}\n";
+  gci_out << "\\hline\\end{tabular}\n\n\\medskip{\\raggedright\\footnotesize Every rung starts from the same gap (\\texttt{ladder\\_gap}, a whole "
+             "number of every $\\Delta x$: the builder puts the plate on the lattice) and the impulse runs to $t_0 + "
+          << harness::fmt(1e3 * impulse_after, 3) << "$~ms on every rung (" << starts << "). Before session 16 the rungs started from "
+             "different snapped gaps and integrated to the run's end: those orders were not evidence of convergence.\\par}\n";
   // 4. what the particle shifting changes (issue 5): the air run at the tier's dx without it (reported)
   {
     const Metrics off = run_and_measure(case_file, with({set_dx(dx)}, shift_off), fs::path(out) / ("air_noshift_dx" + harness::fmt(dx, 4)),
-                                        cli, noise_width);
+                                        cli, noise_width, impulse_after);
     std::ofstream st(fs::path(out) / "shifting.dat");
     write_metrics_header(st, "air, with (the case) and without particle shifting, tier " + tier);
     write_metrics(st, "shifting", l0, dx, air);

@@ -124,18 +124,18 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
     // a gap (the kernel sum of both phases below numerics.probe_min_kernel_sum) is a hole in the two-phase fluid, not the
     // atmosphere: the integral measures bridge one no longer than the box width (below the resolution the signals are
     // compared at), a longer one stays zero gauge; both are reported; the rise and width stay undetermined across a gap
-    const Curve bridged = validate::bridge_gaps(c, s.noise_width);
-    r.pulse[name] = validate::pulse(c, w);
-    r.pulse[name].impulse = validate::impulse(bridged, w);
-    r.noise[name] = validate::noise_rms(bridged, r.t_contact, s.noise_width);
-    r.gap[name] = validate::gap_time(c, w.lo);
-    double peak_box, t_box;
-    validate::peak(validate::box_average(bridged, s.noise_width), w, peak_box, t_box);
-    r.peak_box[name] = peak_box;
-    if (std::isnan(r.t_contact)) {  // no contact, no pulse window: nothing measured (not the whole record)
-      r.pulse[name] = Pulse{kNaN, kNaN, kNaN, kNaN, kNaN};
-      r.noise[name] = r.gap[name] = r.peak_box[name] = peak_box = kNaN;
+    double peak_box = kNaN, t_box;
+    r.pulse[name] = Pulse{kNaN, kNaN, kNaN, kNaN, kNaN};  // no contact, no pulse window: nothing measured
+    r.noise[name] = r.gap[name] = kNaN;
+    if (!std::isnan(r.t_contact)) {
+      const Curve bridged = validate::bridge_gaps(c, s.noise_width);
+      r.pulse[name] = validate::pulse(c, w);
+      r.pulse[name].impulse = validate::impulse(bridged, w);
+      r.noise[name] = validate::noise_rms(bridged, r.t_contact, s.noise_width);
+      r.gap[name] = validate::gap_time(c, w.lo);
+      validate::peak(validate::box_average(bridged, s.noise_width), w, peak_box, t_box);
     }
+    r.peak_box[name] = peak_box;
     peaks << tag << " " << name << " " << r.pulse[name].peak << " " << r.pulse[name].x_peak << " " << r.pulse[name].impulse << " "
           << r.pulse[name].rise << " " << r.pulse[name].fwhm << " " << r.noise[name] << " " << peak_box << " " << r.gap[name] << "\n";
     curves.push_back(c);
@@ -196,6 +196,15 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
     }
   }
   return r;
+}
+
+std::string gap_note(const std::vector<std::string>& gaps) {
+  if (gaps.empty()) return "No probe lacks data (fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}) in its pulse window.";
+  std::string list;
+  for (const auto& g : gaps) list += (list.empty() ? "" : "; ") + g;
+  return "Without data in the pulse window (the fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}: little or no fluid "
+         "of either phase within reach, bridged linearly in the impulse, noise and box average when at most the box width long, read as "
+         "zero gauge when longer; rise and FWHM undetermined across it): " + list + ".";
 }
 
 int collect_panel_study(const PanelStudy& s, const std::string& out) {
@@ -388,18 +397,14 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
       tex << " & " << (q.ok ? f3(largest / water_hammer(p, q.v_contact)) : std::string("--")) << "\\\\\n";
     }
     tex << "\\bottomrule\\end{tabular}\n";
-    std::string gaps;  // no particle of either phase within a probe's reach: bridged in the integral measures
+    std::vector<std::string> gaps;
     for (const PanelPoint& p : s.points) {
       const PointResult& q = res.at(p.name);
       if (q.ok)
         for (const auto& n : s.probes)
-          if (q.gap.at(n) > 0) gaps += std::string(gaps.empty() ? "" : "; ") + "\\texttt{" + harness::latex_escape(p.name) + "} " + n + " " + harness::fmt(1e3 * q.gap.at(n), 3) + "~ms";
+          if (q.gap.at(n) > 0) gaps.push_back("\\texttt{" + harness::latex_escape(p.name) + "} " + n + " " + harness::fmt(1e3 * q.gap.at(n), 3) + "~ms");
     }
-    tex << "\n\n\\medskip{\\raggedright\\footnotesize " << (gaps.empty() ? std::string("No probe lacks data (fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}) in its pulse window.")
-                                     : "Without data in the pulse window (the fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}: little or no fluid of either phase within reach, "
-                                       "bridged linearly in the impulse, noise and box average when at most the box width long, read as zero gauge when longer; "
-                                       "rise and FWHM undetermined across it): " + gaps + ".")
-        << "\\par}\n";
+    tex << "\n\n\\medskip{\\raggedright\\footnotesize " << gap_note(gaps) << "\\par}\n";
   }
   {  // the reference peaks on the same scale, the reference's speed at contact that of the study's inferred start (U at
      // start_height) and a gravity-only fall, sqrt(U^2 + 2 g start_height): the kinematics the paper clock assumes

@@ -125,16 +125,12 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   notes << "$^\\dagger$ the changes between the three finest rungs alternate in sign "
          "(oscillatory: the order is Celik's $|\\cdot|$ form, not a rate of convergence); "
          "$^\\ddagger$ diverging: the change between the two finest rungs is too large for any positive order of $q_0 + C\\,\\Delta x^p$.";
-  std::string gaps;  // no particle of either phase within a probe's reach in its pulse window: bridged in the integral measures
+  std::vector<std::string> gaps;
   for (std::size_t k = 0; k < res.size(); ++k)
     if (res[k].ok)
       for (const auto& pn : s.probes)
-        if (res[k].gap.at(pn) > 0) gaps += std::string(gaps.empty() ? "" : "; ") + harness::fmt(1e3 * dx[k], 3) + "~mm " + pn + " " + harness::fmt(1e3 * res[k].gap.at(pn), 3) + "~ms";
-  notes << " " << (gaps.empty() ? std::string("No probe of any rung lacks data in its pulse window.")
-                                : "Without data in the pulse window (the fluid kernel sum below \\texttt{numerics.probe\\_min\\_kernel\\_sum}: little or no fluid of either phase within reach, bridged "
-                                  "linearly in the impulse, noise and box average when at most the box width long, read as zero gauge when longer; "
-                                  "rise and FWHM undetermined across it): " + gaps + ".")
-        << "\n";
+        if (res[k].gap.at(pn) > 0) gaps.push_back(harness::fmt(1e3 * dx[k], 3) + "~mm " + pn + " " + harness::fmt(1e3 * res[k].gap.at(pn), 3) + "~ms");
+  notes << " " << gap_note(gaps) << "\n";
   std::ofstream info(ldir / "ladder_info.tex");
   info << "Point \\texttt{" << harness::latex_escape(L.point) << "} at $\\Delta x$ =";
   for (std::size_t k = 0; k < n; ++k) info << (k ? ", " : " ") << harness::fmt(1e3 * dx[k], 3);

@@ -71,7 +71,7 @@ struct PointResult {
   std::map<std::string, validate::Pulse> pulse;  //!< per probe
   std::map<std::string, double> noise;           //!< per probe, RMS of the fast content [Pa]
   std::map<std::string, double> peak_box;        //!< per probe, peak of the box average over noise_width [Pa]
-  std::map<std::string, double> gap;             //!< per probe, time without data bridged in the pulse window [s]
+  std::map<std::string, double> gap;             //!< per probe, time without data in the pulse window [s] (validate::gap_time)
   //! trapped-air region: largest air area after the right dent closes it [m^2/m], largest mean air pressure [Pa]
   double V_max = kNaN, p_bubble_max = kNaN;
 };
@@ -85,6 +85,9 @@ PanelStudy rung_study(const PanelStudy& s, double dx);
 //! Measures the ladder's rungs run so far into OUT/ladder (ladder.dat, ladder.tex, series and bubble files),
 //! records its checks; 1 when one failed.
 int collect_panel_ladder(const PanelStudy& s, const std::string& out);
+//! The LaTeX note under a peak table: the probes with a gap in their pulse window ("where time", e.g. "U5.5_d4 P1 0.12~ms";
+//! `where` already LaTeX), and what the measures do with a gap.
+std::string gap_note(const std::vector<std::string>& gaps);
 //! Measures every point, writes the tables and figures' data, records the checks; 1 when one failed.
 int collect_panel_study(const PanelStudy& s, const std::string& out);
 

@@ -280,29 +280,33 @@ Pulse pulse(const Curve& c, Window w) {
   return P;
 }
 
-Curve bridge_gaps(const Curve& c, double max_gap) {
-  Curve out = c;
+namespace {
+// Calls f(last, k) for every gap of c: samples last and k have data, those between them have none.
+template <class F>
+void for_each_gap(const Curve& c, F&& f) {
   std::size_t last = c.x.size();  // the last sample with data so far
   for (std::size_t k = 0; k < c.x.size(); ++k) {
     if (std::isnan(c.y[k])) continue;
-    if (last != c.x.size() && k > last + 1 && c.x[k] - c.x[last] <= max_gap)
-      for (std::size_t j = last + 1; j < k; ++j) {
-        const double dx = c.x[k] - c.x[last];
-        out.y[j] = dx > 0.0 ? c.y[last] + (c.y[k] - c.y[last]) * (c.x[j] - c.x[last]) / dx : c.y[last];
-      }
+    if (last != c.x.size() && k > last + 1) f(last, k);
     last = k;
   }
+}
+}  // namespace
+
+Curve bridge_gaps(const Curve& c, double max_gap) {
+  Curve out = c;
+  for_each_gap(c, [&](std::size_t a, std::size_t b) {
+    const double span = c.x[b] - c.x[a];
+    if (span > max_gap) return;
+    for (std::size_t j = a + 1; j < b; ++j)
+      out.y[j] = span > 0.0 ? c.y[a] + (c.y[b] - c.y[a]) * (c.x[j] - c.x[a]) / span : c.y[a];
+  });
   return out;
 }
 
 double gap_time(const Curve& c, double x0) {
   double sum = 0.0;
-  std::size_t last = c.x.size();
-  for (std::size_t k = 0; k < c.x.size(); ++k) {
-    if (std::isnan(c.y[k])) continue;
-    if (last != c.x.size() && k > last + 1) sum += std::max(0.0, c.x[k] - std::max(c.x[last], x0));
-    last = k;
-  }
+  for_each_gap(c, [&](std::size_t a, std::size_t b) { sum += std::max(0.0, c.x[b] - std::max(c.x[a], x0)); });
   return sum;
 }
 

@@ -2,8 +2,6 @@
 //! \brief check_setup (see setup_check.hpp).
 #include "app/setup_check.hpp"
 
-#include <algorithm>
-
 #include "cases/builders.hpp"
 #include "core/error.hpp"
 #include "time/simulation.hpp"
@@ -14,13 +12,7 @@ namespace {
 template <int D>
 std::string check_setup_d(const run::CaseSpec& spec) {
   Scene<D> scene = cases::build_scene<D>(spec);
-  for (const auto& p : spec.probes)  // a named probe point must be one of the builder's (as run_case requires)
-    if (!p.at.empty() && std::none_of(scene.points.begin(), scene.points.end(), [&](const auto& q) { return q.first == p.at; })) {
-      std::string names;
-      for (const auto& q : scene.points) names += (names.empty() ? "" : ", ") + q.first;
-      throw InputError("probe \"" + p.name + "\": at = \"" + p.at + "\" is not a point of builder " + spec.builder +
-                       " (its points: " + (names.empty() ? std::string("none") : names) + ")");
-    }
+  cases::probe_positions<D>(spec, scene);  // a named probe point must be one of the builder's (as run_case requires)
   const Simulation<D> sim(spec, std::move(scene));
   return std::to_string(sim.fluid().n_local) + " fluid and " + std::to_string(sim.walls().size()) + " wall particles at dx = " +
          std::to_string(spec.run.dx) + " m";

@@ -2,6 +2,7 @@
 //! \brief The builder registry: name -> builder function and its dimension (explicit list).
 #include "cases/builders.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -75,5 +76,30 @@ Scene<3> build_scene<3>(const run::CaseSpec& spec) {
   builder_dimension(spec.builder, 3);
   return build_flat_plate_3d(spec);
 }
+
+template <int D>
+std::vector<Vec<D>> probe_positions(const run::CaseSpec& spec, const Scene<D>& scene) {
+  std::vector<Vec<D>> xs;
+  for (const auto& p : spec.probes) {
+    Vec<D> x;
+    if (p.at.empty()) {
+      for (int d = 0; d < D; ++d) x[d] = p.position[static_cast<std::size_t>(d)];
+    } else {
+      auto it = std::find_if(scene.points.begin(), scene.points.end(), [&](const auto& q) { return q.first == p.at; });
+      if (it == scene.points.end()) {
+        std::string names;
+        for (const auto& q : scene.points) names += (names.empty() ? "" : ", ") + q.first;
+        throw InputError("probe \"" + p.name + "\": at = \"" + p.at + "\" is not a point of builder " + spec.builder +
+                         " (its points: " + (names.empty() ? std::string("none") : names) + ")");
+      }
+      x = it->second;
+    }
+    xs.push_back(x);
+  }
+  return xs;
+}
+template std::vector<Vec<1>> probe_positions<1>(const run::CaseSpec&, const Scene<1>&);
+template std::vector<Vec<2>> probe_positions<2>(const run::CaseSpec&, const Scene<2>&);
+template std::vector<Vec<3>> probe_positions<3>(const run::CaseSpec&, const Scene<3>&);
 
 }  // namespace sph::cases

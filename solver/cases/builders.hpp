@@ -16,6 +16,11 @@ namespace sph::cases {
 template <int D>
 Scene<D> build_scene(const run::CaseSpec& spec);
 
+//! The t = 0 position of every [[probe]] of the spec: its `position`, or the builder's named point `at`
+//! (InputError naming the probe and listing the builder's points when there is no such point).
+template <int D>
+std::vector<Vec<D>> probe_positions(const run::CaseSpec& spec, const Scene<D>& scene);
+
 //! The dimension a builder produces (InputError for an unknown builder name).
 int builder_dimension(const std::string& builder, int requested_dimension);
 std::vector<std::string> builder_names();

@@ -62,8 +62,8 @@ struct Manifest {
   std::filesystem::path path;
   std::string status, message, config_hash;
   int threads = 1;
-  long steps = 0;
-  double t = 0, wall = 0;
+  long steps = 0, segment_steps = 0;  //!< steps in all; steps of this process (a continued run: since its checkpoint)
+  double t = 0, wall = 0;             //!< wall: seconds of this process
   Index particles = 0, walls = 0;
   StepTimers timers;
   void write() const {
@@ -73,9 +73,9 @@ struct Manifest {
       << "  \"git_sha\": \"" << kGitSha << "\",\n  \"git_dirty\": " << (kGitDirty ? "true" : "false") << ",\n"
       << "  \"solver_hash\": \"" << kSolverHash << "\",\n"
       << "  \"config_hash\": \"" << config_hash << "\",\n  \"threads\": " << threads << ",\n"
-      << "  \"steps\": " << steps << ",\n  \"t\": " << t << ",\n  \"wall_seconds\": " << wall << ",\n"
+      << "  \"steps\": " << steps << ",\n  \"segment_steps\": " << segment_steps << ",\n  \"t\": " << t << ",\n  \"wall_seconds\": " << wall << ",\n"
       << "  \"fluid_particles\": " << particles << ",\n  \"wall_particles\": " << walls << ",\n"
-      << "  \"particle_steps_per_second\": " << (wall > 0 ? static_cast<double>(particles) * steps / wall : 0.0) << ",\n"
+      << "  \"particle_steps_per_second\": " << (wall > 0 ? static_cast<double>(particles) * segment_steps / wall : 0.0) << ",\n"
       << "  \"timers_seconds\": {\"neighbours\": " << timers.neighbours << ", \"walls\": " << timers.walls
       << ", \"rates\": " << timers.rates << ", \"bodies\": " << timers.bodies << ", \"update\": " << timers.update << ", \"shifting\": " << timers.shifting << "}\n}\n";
     write_atomic(path, o.str());
@@ -99,24 +99,7 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
   man.threads = omp_get_max_threads();
 
   Scene<D> scene = cases::build_scene<D>(spec);
-  // probe positions at t = 0: given, or a named point of the builder
-  std::vector<Vec<D>> probe_x;
-  for (const auto& p : spec.probes) {
-    Vec<D> x;
-    if (p.at.empty()) {
-      for (int d = 0; d < D; ++d) x[d] = p.position[static_cast<std::size_t>(d)];
-    } else {
-      auto it = std::find_if(scene.points.begin(), scene.points.end(), [&](const auto& q) { return q.first == p.at; });
-      if (it == scene.points.end()) {
-        std::string names;
-        for (const auto& q : scene.points) names += (names.empty() ? "" : ", ") + q.first;
-        throw InputError("probe \"" + p.name + "\": at = \"" + p.at + "\" is not a point of builder " + spec.builder +
-                         " (its points: " + (names.empty() ? std::string("none") : names) + ")");
-      }
-      x = it->second;
-    }
-    probe_x.push_back(x);
-  }
+  const std::vector<Vec<D>> probe_x = cases::probe_positions<D>(spec, scene);  // at t = 0: given, or a builder's point
   if (!scene.points.empty()) {  // the builder's named points, for the analysis of the run
     std::ostringstream pts;
     pts << "# slamsph named points of builder " << spec.builder << " at t = 0, case " << spec.id << ", git " << kGitSha
@@ -254,6 +237,8 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
     snapshots.write(sim.fluid(), sim.walls(), sim.step_count(), sim.time(), surface);
   };
   const auto t_start = Clock::now();
+  const long step0 = sim.step_count();  // a continued run's wall time and rate count from its checkpoint
+  const Real t0 = sim.time();
   auto last_progress = t_start;
   Real next_output = spec.run.output_interval;
   Real next_probe = 0.0;
@@ -272,6 +257,7 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
     man.status = status;
     man.message = msg;
     man.steps = sim.step_count();
+    man.segment_steps = sim.step_count() - step0;
     man.t = sim.time();
     man.wall = std::chrono::duration<double>(Clock::now() - t_start).count();
     man.timers = sim.timers();
@@ -318,8 +304,8 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
       if (!opt.quiet && std::chrono::duration<double>(now - last_progress).count() >= spec.run.progress_seconds) {
         last_progress = now;
         const double wall = std::chrono::duration<double>(now - t_start).count();
-        const double rate = static_cast<double>(sim.fluid().n_local) * sim.step_count() / wall;
-        const double eta = wall * (spec.run.t_end - sim.time()) / std::max(sim.time(), 1e-300);
+        const double rate = static_cast<double>(sim.fluid().n_local) * static_cast<double>(sim.step_count() - step0) / wall;
+        const double eta = wall * (spec.run.t_end - sim.time()) / std::max(sim.time() - t0, 1e-300);
         std::printf("step=%9ld  t=%.6e s  dt=%.3e s  n=%ld  wall=%s  eta=%s  %.3e particle-steps/s\n", sim.step_count(),
                     sim.time(), sim.last_dt(), static_cast<long>(sim.fluid().n_local), hms(wall).c_str(), hms(eta).c_str(), rate);
         std::fflush(stdout);
@@ -342,7 +328,7 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
     const double tot = man.wall;
     std::printf("completed: %ld steps, t = %.6e s, %ld fluid + %ld wall particles, wall %.2f s, %.3e particle-steps/s\n",
                 sim.step_count(), sim.time(), static_cast<long>(man.particles), static_cast<long>(man.walls), tot,
-                tot > 0 ? static_cast<double>(man.particles) * sim.step_count() / tot : 0.0);
+                tot > 0 ? static_cast<double>(man.particles) * man.segment_steps / tot : 0.0);
     std::printf("timing: neighbours %.2f s, walls %.2f s, rates %.2f s, bodies %.2f s, update %.2f s, shifting %.2f s, other (output) %.2f s\n",
                 tm.neighbours, tm.walls, tm.rates, tm.bodies, tm.update, tm.shifting,
                 tot - tm.neighbours - tm.walls - tm.rates - tm.bodies - tm.update - tm.shifting);

@@ -81,8 +81,9 @@ Simulation<D>::Simulation(const run::CaseSpec& spec, Scene<D> scene)
   for (Index i = 0; i < walls_.size(); ++i)
     for (int d = 0; d < D; ++d)
       if (walls_.x[i][d] < domain_lo_[d] || walls_.x[i][d] > domain_hi_[d])
-        throw InputError("a wall dummy particle at " + where<D>(walls_.x[i]) +
-                         " lies outside [domain] (enlarge domain.min/domain.max to hold the walls)");
+        throw InputError("a wall dummy particle at " + where<D>(walls_.x[i]) + " lies outside [domain] (domain.min = " +
+                         where<D>(domain_lo_) + ", domain.max = " + where<D>(domain_hi_) +
+                         "; enlarge domain.min/domain.max to hold the walls)");
   update_eos();
   check_health("initial state");
   if (!bodies_.empty()) {  // a body overlapping a wall (or another body) is bad input, not a failed run

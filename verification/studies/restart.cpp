@@ -4,6 +4,7 @@
 //! wall arrays), probes.csv compared as text. Runs through run::run_case. Cases: checks.toml.
 #include <hdf5.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -72,7 +73,18 @@ int main(int argc, char** argv) {
                 "the stop after N steps must write checkpoint_NNNNNN.h5 (as SIGINT and --wall-time do)");
       opt.stop_after_steps = 0;
       opt.restart = first.checkpoint;
-      sph::run::run_case(spec, opt);
+      const auto second = sph::run::run_case(spec, opt);
+      {  // run.json of the continued run: steps in all, and the steps of this process (its rate counts those only)
+        const std::string j = sph::run::read_text((b / "run.json").string());
+        auto field = [&](const std::string& key) {
+          const std::size_t at = j.find("\"" + key + "\": ");
+          return at == std::string::npos ? -1L : std::atol(j.c_str() + at + key.size() + 4);
+        };
+        log.holds(id + ": run.json of the continued run: steps = all steps, segment_steps = steps after the checkpoint",
+                  field("steps") == second.steps && field("segment_steps") == second.steps - stop,
+                  "a continued run's particle-steps per second is its own steps over its own wall time (the steps before the "
+                  "checkpoint were timed by another process)");
+      }
       const std::string fa = last_snapshot(a), fb = last_snapshot(b);
       long differing = 0;
       for (const char* set : {"fluid/position", "fluid/velocity", "fluid/density", "fluid/pressure", "fluid/id", "walls/position", "walls/velocity"}) {

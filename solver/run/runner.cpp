@@ -123,6 +123,12 @@ RunSummary run_d(const CaseSpec& spec, const RunOptions& opt) {
   man.walls = sim.walls().size();
   man.write();
 
+  if (!restarting)  // a fresh run into a used folder: an earlier run's snapshots and checkpoints would be read as its own
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string f = e.path().filename().string();
+      const bool ours = (f.rfind("particles_", 0) == 0 || f.rfind("checkpoint_", 0) == 0) && e.path().extension() == ".h5";
+      if (ours || f == "particles.xdmf") fs::remove(e.path());
+    }
   std::vector<std::string> names;
   for (const auto& p : spec.phases) names.push_back(p.name);
   io::SnapshotWriter snapshots(out.string(), names, kGitSha);

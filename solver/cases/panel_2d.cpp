@@ -7,7 +7,8 @@
 //! panel is rotated by deadrise_deg (counter-clockwise: the right side up) about rotation_centre
 //! ("left_dent": the tip centre of the first dent, "left_corner", "centre" of the face), placed with
 //! that centre `gap` above the undisturbed water and the left corner (before rotation) at panel_x.
-//! The body is a shell of dummy particles on a lattice aligned with the panel (panel_layers deep).
+//! The body is a shell of dummy particles on a lattice aligned with the panel (panel_layers deep), every
+//! axis-aligned edge moved to a lattice line (README, Choices: "a body's outline on the lattice").
 //! Named points (Scene::points, probes take them with `at`): the probes probe_names[k] at the panel
 //! coordinates (probe_x[k], probe_y[k]) (y = 0 the face, y = -protrusion a dent tip), "left_corner",
 //! "right_corner", "pivot", "lowest" (the lowest vertex) and, with two dents or more, "bubble_0..3":
@@ -97,7 +98,7 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
   if (centre_name == "left_dent" && dxs.empty())
     throw InputError("geometry.rotation_centre = \"left_dent\" needs at least one dent (geometry.dent_x is empty)");
   if (2.0 * cc >= Wp || cc >= tp) throw InputError("geometry.corner_chamfer = " + std::to_string(cc) + " m does not fit the panel");
-  std::vector<Dent> dents;
+  std::vector<Dent> nominal;
   for (std::size_t k = 0; k < dxs.size(); ++k) {
     const Dent d{dxs[k], dws[k], des[k], dcs[k]};
     const std::string key = "geometry.dent_x[" + std::to_string(k) + "]";
@@ -106,18 +107,59 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
       throw InputError("geometry.dent_chamfer[" + std::to_string(k) + "] = " + std::to_string(d.c) + " m does not fit the dent");
     if (d.x - 0.5 * d.w < cc || d.x + 0.5 * d.w > Wp - cc)
       throw InputError(key + " = " + std::to_string(d.x) + " m puts the dent outside the flat part of the face [corner_chamfer, panel_width - corner_chamfer]");
-    if (k > 0 && d.x - 0.5 * d.w <= dents.back().x + 0.5 * dents.back().w)
+    if (k > 0 && d.x - 0.5 * d.w <= nominal.back().x + 0.5 * nominal.back().w)
       throw InputError(key + " = " + std::to_string(d.x) + " m: dents must be ordered left to right and must not overlap");
-    dents.push_back(d);
+    nominal.push_back(d);
   }
   if (tp < 3.0 * spec.numerics.h_over_dx * dx)
     throw InputError("geometry.panel_thickness = " + std::to_string(tp) + " m is thinner than the kernel support 3h = " +
                      std::to_string(3.0 * spec.numerics.h_over_dx * dx) + " m");
 
-  const Polygon2 local = panel_outline(Wp, tp, cc, dents);
+  // The panel on the particle lattice (as flat_plate_2d): every axis-aligned edge on a lattice line, so that
+  // the dummies, at (i + 1/2, j + 1/2) dx in the panel frame, sit dx/2 inside it and the outline is the one the
+  // fluid meets. Widths, depths and chamfers go to the nearest multiple of dx, a dent's left edge to the nearest
+  // lattice line of centre - width/2 (ties up); every named point moves with the edges (piecewise linear map).
+  const auto snap = [&](Real v) { return std::floor(v / dx + 0.5 + 1e-9) * dx; };
+  const auto at_least_dx = [&](Real v, const std::string& key) {
+    const Real s = snap(v);
+    if (s < dx)
+      throw InputError(key + " = " + std::to_string(v) + " m is narrower than half the particle spacing dx = " + std::to_string(dx) +
+                       " m: on the lattice it would vanish (allowed: >= dx/2; refine run.dx)");
+    return s;
+  };
+  const Real Wp_l = at_least_dx(Wp, "geometry.panel_width"), tp_l = at_least_dx(tp, "geometry.panel_thickness"), cc_l = snap(cc);
+  std::vector<Dent> dents;
+  std::vector<std::pair<Real, Real>> x_map{{0.0, 0.0}, {Wp, Wp_l}}, y_map{{0.0, 0.0}, {tp, tp_l}};
+  if (cc > 0) x_map.insert(x_map.end(), {{cc, cc_l}, {Wp - cc, Wp_l - cc_l}}), y_map.emplace_back(cc, cc_l);
+  for (std::size_t k = 0; k < nominal.size(); ++k) {
+    const Dent& n = nominal[k];
+    const std::string i = "[" + std::to_string(k) + "]";
+    const Real w = at_least_dx(n.w, "geometry.dent_width" + i), e = at_least_dx(n.e, "geometry.dent_protrusion" + i);
+    const Real l = snap(n.x - 0.5 * w), c = snap(n.c);
+    const Dent d{l + 0.5 * w, w, e, c};
+    if ((c > 0 && (2.0 * c >= w || c >= e)) || l < cc_l || l + w > Wp_l - cc_l || (k > 0 && l <= dents.back().x + 0.5 * dents.back().w))
+      throw InputError("geometry.dent_x" + i + " = " + std::to_string(n.x) + " m: on the particle lattice (dx = " + std::to_string(dx) +
+                       " m) the dent becomes [" + std::to_string(l) + ", " + std::to_string(l + w) + "] m, " + std::to_string(e) +
+                       " m deep, chamfer " + std::to_string(c) + " m, which touches its neighbour, the panel's corner or its own chamfer (refine run.dx)");
+    dents.push_back(d);
+    x_map.insert(x_map.end(), {{n.x - 0.5 * n.w, l}, {n.x + 0.5 * n.w, l + w}});
+    y_map.emplace_back(-n.e, -e);
+    if (n.c > 0) y_map.emplace_back(-n.e + n.c, -e + c);
+  }
+  const auto moved = [](std::vector<std::pair<Real, Real>> m, Real v) {  // nominal -> lattice coordinate
+    std::sort(m.begin(), m.end());
+    if (v <= m.front().first) return v + m.front().second - m.front().first;
+    if (v >= m.back().first) return v + m.back().second - m.back().first;
+    std::size_t b = 1;
+    while (m[b].first < v) ++b;
+    const auto& [a0, a1] = m[b - 1];
+    const auto& [b0, b1] = m[b];
+    return b0 - a0 > 0 ? a1 + (v - a0) * (b1 - a1) / (b0 - a0) : b1;
+  };
+  const Polygon2 local = panel_outline(Wp_l, tp_l, cc_l, dents);
   const Vec<2> c_loc = centre_name == "left_dent" ? Vec<2>(dents[0].x, -dents[0].e)
                        : centre_name == "left_corner" ? Vec<2>(0.0, 0.0)
-                                                      : Vec<2>(0.5 * Wp, 0.0);
+                                                      : Vec<2>(0.5 * Wp_l, 0.0);
   const Real y_surface = std::floor(H / dx + 1e-9) * dx;
   const Vec<2> c_abs(x_left + c_loc[0], y_surface + gap);
   auto place = [&](const Vec<2>& xi) -> Vec<2> { return rotate_about(xi, c_loc, deadrise) - c_loc + c_abs; };
@@ -142,8 +184,7 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
   std::vector<Vec<2>> solid;
   Real e_max = 0;
   for (const Dent& d : dents) e_max = std::max(e_max, d.e);
-  const long i_hi = static_cast<long>(std::ceil(Wp / dx)), j_lo = -static_cast<long>(std::ceil(e_max / dx)),
-             j_hi = static_cast<long>(std::ceil(tp / dx));
+  const long i_hi = std::lround(Wp_l / dx), j_lo = -std::lround(e_max / dx), j_hi = std::lround(tp_l / dx);
   for (long j = j_lo; j < j_hi; ++j)
     for (long i = 0; i < i_hi; ++i) {
       const Vec<2> xi((i + 0.5) * dx, (j + 0.5) * dx);
@@ -164,14 +205,14 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
 
   // named points
   for (std::size_t k = 0; k < probe_names.size(); ++k) {
-    const Vec<2> xi(probe_x[k], probe_y[k]);
+    const Vec<2> xi(moved(x_map, probe_x[k]), moved(y_map, probe_y[k]));
     if (local.inside(xi) && local.distance(xi) > 1e-9)
       throw InputError("geometry.probe_x/probe_y[" + std::to_string(k) + "] (" + probe_names[k] +
                        ") lies inside the panel: a probe sits on the face or in the fluid");
     s.points.emplace_back(probe_names[k], place(xi));
   }
   s.points.emplace_back("left_corner", place(Vec<2>(0.0, 0.0)));
-  s.points.emplace_back("right_corner", place(Vec<2>(Wp, 0.0)));
+  s.points.emplace_back("right_corner", place(Vec<2>(Wp_l, 0.0)));
   s.points.emplace_back("pivot", c_abs);
   Vec<2> lowest = placed.v[0];
   for (const auto& v : placed.v)

@@ -1,8 +1,10 @@
 //! \file test_panel.cpp
 //! \brief Unit tests of the panel_2d builder (issue 6): the LNG preset (validation/lng_panel/panel.toml)
-//! is placed as its README states (the left corner 25.7 mm and the right dent 12.6 mm above the left
-//! dent tip at 4 deg: exact values from the preset dimensions), no fluid particle lies in the panel,
-//! the fluid keeps at least dx/2 from it, the body's dummies cover the kernel support inside the face,
+//! is placed on the particle lattice as its README states (every edge on a lattice line: at 8 mm the left corner
+//! 27.5 mm and the right dent's inner tip 11.2 mm above the left dent tip at 4 deg, at 2 mm 25.7 mm: exact values
+//! from the preset dimensions and the lattice rule), no fluid particle lies in the panel,
+//! the fluid keeps at least dx/2 from it, the body's dummies fill the lattice panel (every edge on a lattice line, session 17),
+//! every probe lies on the surface the fluid meets at every spacing of the ladder,
 //! changing a dimension in the case file moves the geometry, and bad panel descriptions are rejected
 //! naming the key.
 #define BOOST_TEST_MODULE panel
@@ -35,17 +37,26 @@ std::string rejection(const std::vector<std::string>& overrides) {
 }
 }  // namespace
 
+//! A point of the scene in the panel frame (origin the left corner, x along the face, y = 0 the face).
+sph::Vec<2> panel_frame(const sph::Scene<2>& s, const sph::Vec<2>& x, double th) {
+  const sph::Vec<2> d = x - point(s, "left_corner");
+  return {std::cos(th) * d[0] + std::sin(th) * d[1], -std::sin(th) * d[0] + std::cos(th) * d[1]};
+}
+
 BOOST_AUTO_TEST_CASE(lng_preset_geometry) {
   const auto spec = sph::run::load_case(kCase, {"run.dx=0.008", "geometry.gap=0.02"});
   const auto s = sph::cases::build_scene<2>(spec);
   const sph::Vec<2> pivot = point(s, "pivot"), lc = point(s, "left_corner"), rd = point(s, "bubble_2");
   const double th = 4.0 * M_PI / 180.0;
-  // from the preset: left corner (0, 0) and pivot (0.06, -0.03) in panel coordinates; right dent inner tip (0.225, -0.03)
-  const double lc_exact = -0.06 * std::sin(th) + 0.03 * std::cos(th), rd_exact = 0.165 * std::sin(th);
-  SPH_CHECK(log().near("left corner above the left dent tip at 4 deg [m]", lc[1] - pivot[1], lc_exact, 1e-12,
-                       "rotation about the left dent tip: -0.06 sin 4 + 0.03 cos 4 = 0.025742 m (README: INFER 25-30 mm)"));
-  SPH_CHECK(log().near("right dent inner tip above the left dent tip [m]", rd[1] - pivot[1], rd_exact, 1e-12,
-                       "0.165 m along the face at 4 deg: 0.165 sin 4 = 0.011510 m"));
+  // The preset on the 8 mm lattice (edges on lattice lines, README "Set-up"): the 30 mm dents become 4 dx = 32 mm wide and
+  // deep; the left dent's left edge 0.06 - 0.016 = 5.5 dx goes to 6 dx (ties up): [0.048, 0.080], tip centre (0.064, -0.032);
+  // the right dent's 0.24 - 0.016 = 28 dx: [0.224, 0.256], inner tip (0.224, -0.032).
+  const double lc_exact = -0.064 * std::sin(th) + 0.032 * std::cos(th), rd_exact = (0.224 - 0.064) * std::sin(th);
+  SPH_CHECK(log().near("left corner above the left dent tip at 4 deg, dx = 8 mm [m]", lc[1] - pivot[1], lc_exact, 1e-12,
+                       "rotation about the left dent tip of the lattice panel: -0.064 sin 4 + 0.032 cos 4 = 0.027458 m "
+                       "(the nominal panel: 0.025742 m, README: INFER 25-30 mm)"));
+  SPH_CHECK(log().near("right dent inner tip above the left dent tip, dx = 8 mm [m]", rd[1] - pivot[1], rd_exact, 1e-12,
+                       "0.160 m along the face at 4 deg: 0.160 sin 4 = 0.011161 m (nominal 0.165 sin 4 = 0.011510 m)"));
   SPH_CHECK(log().near("pivot above the water surface [m]", pivot[1] - std::floor(0.5 / 0.008 + 1e-9) * 0.008, 0.02, 1e-12,
                        "geometry.gap is the height of the rotation centre above the still water"));
   // fluid clear of the panel: distance from every fluid particle to the nearest body dummy
@@ -55,16 +66,49 @@ BOOST_AUTO_TEST_CASE(lng_preset_geometry) {
     ++body_dummies;
     for (sph::Index a = 0; a < s.fluid.size(); ++a) d_min = std::min(d_min, (s.fluid.x[a] - s.walls.x[d]).norm());
   }
-  const double area = 0.5 * 0.06 + 2 * 0.03 * 0.03;  // face block plus two dents [m^2]
-  SPH_CHECK(log().at_least("body dummies / (section area / dx^2)", body_dummies / (area / (0.008 * 0.008)), 0.9,
-                           "the shell (5 layers >= 3h) is deeper than half the 7.5 dx thick panel, so the whole section is dummies; "
-                           "the lattice loses less than 10 % at the edges (62 of 62.5 columns, 7 of 7.5 rows)"));
+  SPH_CHECK(log().near("body dummies at dx = 8 mm", body_dummies, 63 * 8 + 2 * 4 * 4, 0.0,
+                       "the lattice panel is 63 dx wide (0.5 m = 62.5 dx, ties up), 8 dx thick (0.06 m = 7.5 dx) with two 4 x 4 dents, "
+                       "and the shell (5 layers) reaches the middle row (3.5 dx from the face): every lattice site of the section is a dummy"));
   SPH_CHECK(log().at_least("closest fluid particle to a panel dummy / dx", d_min / 0.008, 0.7,
                            "fluid is removed within dx/2 of the outline and the dummies sit at least dx/2 inside it, on a rotated lattice: >= ~0.7 dx"));
   // a dimension change in the case file moves the geometry, no code involved
   const auto s2 = sph::cases::build_scene<2>(sph::run::load_case(kCase, {"run.dx=0.008", "geometry.gap=0.02", "geometry.dent_protrusion=[0.04, 0.04]"}));
-  SPH_CHECK(log().near("left corner above the dent tip with 40 mm dents [m]", point(s2, "left_corner")[1] - point(s2, "pivot")[1],
-                       -0.06 * std::sin(th) + 0.04 * std::cos(th), 1e-12, "issue 6: a reader changes a panel dimension in the case file"));
+  SPH_CHECK(log().near("left corner above the dent tip with 40 mm dents, dx = 8 mm [m]", point(s2, "left_corner")[1] - point(s2, "pivot")[1],
+                       -0.064 * std::sin(th) + 0.04 * std::cos(th), 1e-12, "issue 6: a reader changes a panel dimension in the case file (40 mm = 5 dx)"));
+  // the paper's 2 mm: 15 dx wide dents, left edges 22.5 dx -> 23 dx (0.046) and 112.5 dx -> 113 dx (0.226)
+  const auto s3 = sph::cases::build_scene<2>(sph::run::load_case(kCase, {"run.dx=0.002", "geometry.gap=0.02"}));
+  SPH_CHECK(log().near("left corner above the left dent tip at 4 deg, dx = 2 mm [m]", point(s3, "left_corner")[1] - point(s3, "pivot")[1],
+                       -0.061 * std::sin(th) + 0.03 * std::cos(th), 1e-12,
+                       "the 2 mm lattice panel: the left dent [0.046, 0.076], 0.03 m deep: -0.061 sin 4 + 0.03 cos 4 = 0.025671 m"));
+}
+
+// Every probe of the preset on the surface the fluid meets, at every spacing of the LNG ladder (8, 6, 4, 3, 2 mm): the
+// body's dummies sit on the lattice (i + 1/2, j + 1/2) dx of the panel frame, and a probe's distance (max norm, panel
+// frame) to the nearest dummy is dx/2: 0 would put it on a dummy (inside the wall, where the fluid's kernel sum is
+// smaller: P2 on the dent flank at 2 mm before session 17, no data for 5 ms before its peak), more than dx/2 in the fluid.
+BOOST_AUTO_TEST_CASE(probes_on_the_lattice_surface) {
+  const double th = 4.0 * M_PI / 180.0;
+  for (const double dx : {0.008, 0.006, 0.004, 0.003, 0.002}) {
+    const std::string at = "dx = " + std::to_string(dx * 1e3).substr(0, 3) + " mm";
+    const auto s = sph::cases::build_scene<2>(sph::run::load_case(kCase, {"run.dx=" + std::to_string(dx), "geometry.gap=0.02"}));
+    std::vector<sph::Vec<2>> dummies;
+    double off_lattice = 0;
+    for (sph::Index d = 0; d < s.walls.size(); ++d) {
+      if (s.walls.body[d] < 0) continue;
+      const sph::Vec<2> xi = panel_frame(s, s.walls.x[d], th) / dx - sph::Vec<2>(0.5, 0.5);
+      off_lattice = std::max({off_lattice, std::fabs(xi[0] - std::round(xi[0])), std::fabs(xi[1] - std::round(xi[1]))});
+      dummies.push_back(panel_frame(s, s.walls.x[d], th));
+    }
+    SPH_CHECK(log().at_most("body dummies off the panel-frame lattice (i + 1/2, j + 1/2) dx, " + at + " [dx]", off_lattice, 1e-9,
+                            "the body is the panel-aligned lattice (round-off of the rotation only)"));
+    for (const char* name : {"P1", "P2", "P3", "P4", "P5"}) {
+      const sph::Vec<2> p = panel_frame(s, point(s, name), th);
+      double d_inf = 1e9;
+      for (const auto& w : dummies) d_inf = std::min(d_inf, std::max(std::fabs(p[0] - w[0]), std::fabs(p[1] - w[1])));
+      SPH_CHECK(log().near(std::string("probe ") + name + " to the nearest body dummy (max norm) / dx, " + at, d_inf / dx, 0.5, 1e-9,
+                           "on the lattice panel's surface: half a spacing outside the outermost dummies"));
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_panels_are_rejected) {

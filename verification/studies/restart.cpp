@@ -62,10 +62,18 @@ int main(int argc, char** argv) {
       const fs::path b = fs::path(args.out) / ("run" + std::to_string(k) + "_restarted");
       fs::remove_all(a);
       fs::remove_all(b);
+      // a used folder: an earlier run's snapshot, checkpoint and XDMF index, and a file of the user's
+      fs::create_directories(a);
+      for (const char* f : {"particles_999999.h5", "checkpoint_999999.h5", "particles.xdmf", "notes.txt"}) std::ofstream(a / f) << "earlier\n";
       sph::run::RunOptions opt;
       opt.quiet = true;
       opt.out_dir = a.string();
       sph::run::run_case(spec, opt);
+      log.holds(id + ": a fresh run into a used folder removed the earlier run's snapshots and checkpoints, kept the rest",
+                !fs::exists(a / "particles_999999.h5") && !fs::exists(a / "checkpoint_999999.h5") &&
+                    sph::run::read_text((a / "particles.xdmf").string()).find("earlier") == std::string::npos && fs::exists(a / "notes.txt"),
+                "the collect reads every particles_*.h5 of a run folder as that run's (bubble areas, fields): an earlier run's "
+                "would be mixed in; files that are not the solver's are the user's");
       opt.out_dir = b.string();
       opt.stop_after_steps = stop;
       const auto first = sph::run::run_case(spec, opt);

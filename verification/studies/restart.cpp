@@ -62,16 +62,16 @@ int main(int argc, char** argv) {
       const fs::path b = fs::path(args.out) / ("run" + std::to_string(k) + "_restarted");
       fs::remove_all(a);
       fs::remove_all(b);
-      // a used folder: an earlier run's snapshot, checkpoint and XDMF index, and a file of the user's
+      // a used folder: an earlier run's snapshot and checkpoint, and a file of the user's (particles.xdmf is not planted:
+      // the snapshot writer rewrites it from its own entries, so a check on it could not fail)
       fs::create_directories(a);
-      for (const char* f : {"particles_999999.h5", "checkpoint_999999.h5", "particles.xdmf", "notes.txt"}) std::ofstream(a / f) << "earlier\n";
+      for (const char* f : {"particles_999999.h5", "checkpoint_999999.h5", "notes.txt"}) std::ofstream(a / f) << "earlier\n";
       sph::run::RunOptions opt;
       opt.quiet = true;
       opt.out_dir = a.string();
       sph::run::run_case(spec, opt);
       log.holds(id + ": a fresh run into a used folder removed the earlier run's snapshots and checkpoints, kept the rest",
-                !fs::exists(a / "particles_999999.h5") && !fs::exists(a / "checkpoint_999999.h5") &&
-                    sph::run::read_text((a / "particles.xdmf").string()).find("earlier") == std::string::npos && fs::exists(a / "notes.txt"),
+                !fs::exists(a / "particles_999999.h5") && !fs::exists(a / "checkpoint_999999.h5") && fs::exists(a / "notes.txt"),
                 "the collect reads every particles_*.h5 of a run folder as that run's (bubble areas, fields): an earlier run's "
                 "would be mixed in; files that are not the solver's are the user's");
       opt.out_dir = b.string();

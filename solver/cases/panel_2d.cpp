@@ -111,9 +111,6 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
       throw InputError(key + " = " + std::to_string(d.x) + " m: dents must be ordered left to right and must not overlap");
     nominal.push_back(d);
   }
-  if (tp < 3.0 * spec.numerics.h_over_dx * dx)
-    throw InputError("geometry.panel_thickness = " + std::to_string(tp) + " m is thinner than the kernel support 3h = " +
-                     std::to_string(3.0 * spec.numerics.h_over_dx * dx) + " m");
 
   // The panel on the particle lattice (as flat_plate_2d): every axis-aligned edge on a lattice line, so that
   // the dummies, at (i + 1/2, j + 1/2) dx in the panel frame, sit dx/2 inside it and the outline is the one the
@@ -128,6 +125,10 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
     return s;
   };
   const Real Wp_l = at_least_dx(Wp, "geometry.panel_width"), tp_l = at_least_dx(tp, "geometry.panel_thickness"), cc_l = snap(cc);
+  if (tp_l < 3.0 * spec.numerics.h_over_dx * dx)  // the thickness built, not the nominal one (up to dx/2 thinner)
+    throw InputError("geometry.panel_thickness = " + std::to_string(tp) + " m is " + std::to_string(tp_l) +
+                     " m on the particle lattice (whole dx = " + std::to_string(dx) + " m), thinner than the kernel support 3h = " +
+                     std::to_string(3.0 * spec.numerics.h_over_dx * dx) + " m (allowed: >= 3h after rounding to whole dx)");
   std::vector<Dent> dents;
   std::vector<std::pair<Real, Real>> x_map{{0.0, 0.0}, {Wp, Wp_l}}, y_map{{0.0, 0.0}, {tp, tp_l}};
   if (cc > 0) x_map.insert(x_map.end(), {{cc, cc_l}, {Wp - cc, Wp_l - cc_l}}), y_map.emplace_back(cc, cc_l);
@@ -146,8 +147,9 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
     y_map.emplace_back(-n.e, -e);
     if (n.c > 0) y_map.emplace_back(-n.e + n.c, -e + c);
   }
-  const auto moved = [](std::vector<std::pair<Real, Real>> m, Real v) {  // nominal -> lattice coordinate
-    std::sort(m.begin(), m.end());
+  std::sort(x_map.begin(), x_map.end());
+  std::sort(y_map.begin(), y_map.end());
+  const auto moved = [](const std::vector<std::pair<Real, Real>>& m, Real v) {  // nominal -> lattice coordinate (m sorted)
     if (v <= m.front().first) return v + m.front().second - m.front().first;
     if (v >= m.back().first) return v + m.back().second - m.back().first;
     std::size_t b = 1;

@@ -131,4 +131,14 @@ BOOST_AUTO_TEST_CASE(bad_panels_are_rejected) {
     SPH_CHECK(log().holds("rejects " + r.what + " (--set " + r.set + ") naming " + r.key, !msg.empty() && msg.find(r.key) != std::string::npos,
                           "issue 6 / 7: a bad panel gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
   }
+  // The thickness rule applies to the panel built (whole dx), not the nominal one. At dx = 8 mm, h = 1.1 dx: 3h = 26.4 mm;
+  // 27.5 mm passes nominally but becomes 3 dx = 24 mm on the lattice (rejected). At h = 1.2 dx (3h = 28.8 mm), 28.5 mm
+  // fails nominally but becomes 4 dx = 32 mm (accepted).
+  const std::string thin = rejection({"run.dx=0.008", "numerics.h_over_dx=1.1", "geometry.panel_thickness=0.0275"});
+  SPH_CHECK(log().holds("rejects a panel 27.5 mm thick that is 24 mm < 3h = 26.4 mm on the 8 mm lattice, naming geometry.panel_thickness",
+                        thin.find("geometry.panel_thickness") != std::string::npos && thin.find("0.024") != std::string::npos,
+                        "the check must use the lattice thickness; got: " + (thin.empty() ? "accepted" : thin)));
+  const std::string thick = rejection({"run.dx=0.008", "numerics.h_over_dx=1.2", "geometry.panel_thickness=0.0285"});
+  SPH_CHECK(log().holds("accepts a panel 28.5 mm thick that is 32 mm >= 3h = 28.8 mm on the 8 mm lattice", thick.empty(),
+                        "got: " + thick));
 }

@@ -69,6 +69,7 @@ Real shift_divergence(const PairBuffer<D>& nb, const ShiftDivergence& sd, const 
 //! `well_balanced` removes rho~ g . (r_b - r_a) from p_L - p_R in u* ("hydrostatic"); `grad_p` (the renormalised
 //! gradient of every fluid particle, pressure_gradient.hpp, or nullptr) removes (grad_p_a + grad_p_b)/2 . (r_b - r_a)
 //! in fluid pairs and grad_p_a . (r_b - r_a) in wall pairs ("renormalised": the dummies have no gradient).
+//! `dp_dissipative` (numerics.u_star_dp_limit = "dissipative"): that term only where it dissipates (face_state.hpp).
 //! With `detect` (the step's first evaluation, at phi^n, when shifting is on) the sweep also classifies the heavy
 //! phase into `surface` (free_surface.hpp) from the neighbours it has gathered: grad C and M over the heavy-phase
 //! fluid neighbours and the walls, at the positions of this evaluation; mark_near_surface is the caller's (it needs every class first).
@@ -79,13 +80,14 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
                        const kernels::Gaussian<D>& W, const Solver& solver, const WallSolver& wall_solver, const Vec<D>& g,
                        std::vector<Real>& drho, std::vector<Vec<D>>& du, const std::vector<Vec<D>>& body_centres,
                        std::vector<Vec<D>>& body_force, std::vector<Angular<D>>& body_torque, bool well_balanced,
-                       const Vec<D>* grad_p, RateScratch& scratch, const FreeSurfaceParams* detect = nullptr,
+                       bool dp_dissipative, const Vec<D>* grad_p, RateScratch& scratch, const FreeSurfaceParams* detect = nullptr,
                        SurfaceField<D>* surface = nullptr, const ShiftDivergence* shift_div = nullptr) {
   const std::size_t n_bodies = body_centres.size();
   const Real h = W.h();
   const Real r2_max = W.support_radius2();
   const Real V_w = w.volume;
   const Real wb = well_balanced ? 1.0 : 0.0;
+  const Real dis = dp_dissipative ? 1.0 : 0.0;  // numerics.u_star_dp_limit = "dissipative" (riemann/face_state.hpp)
   const std::size_t n_phases = eos.size();
   const Real* u_f = f.u.empty() ? nullptr : f.u[0].data();  // Vec<D> packed: component d of b at [D b + d]
   const Real* u_w = w.u.empty() ? nullptr : w.u[0].data();
@@ -133,7 +135,7 @@ void riemann_sph_rates(const Fluid<D>& f, const Walls<D>& w, const CellList<D>& 
         for (int d = 0; d < D; ++d) g_r += g[d] * buf.r_ab[static_cast<std::size_t>(d)][static_cast<std::size_t>(k)];
         // well-balanced u*: the solver removes rho~ g . (r_b - r_a) from p_L - p_R (numerics.u_star_dp = "hydrostatic")
         const riemann::StarState st =
-            star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, -wb * g_r, dp_lin), sqrt_rho_L, sqrt_rho_a);
+            star(pair_solver, L, R, riemann::PairGeometry::with_inv_r(h, r, inv_r, -wb * g_r, dp_lin, dis), sqrt_rho_L, sqrt_rho_a);
         return Terms{(st.u_star - R.u) * F * r * V_b, st.p_star * F};
       };
       // u . e_ab of velocity u (packed, index j) along pair k

@@ -10,8 +10,8 @@
 namespace sph::riemann {
 
 //! Eq. 4 star velocity (shared by pvrs and pvrs_limited: the paper limits p* only).
-inline Real pvrs_u_star(const FaceState& L, const FaceState& R, Real z_L, Real z_R, Real dp_hydro = 0) {
-  return (z_L * L.u + z_R * R.u + (L.p - R.p - dp_hydro)) / (z_L + z_R);
+inline Real pvrs_u_star(const FaceState& L, const FaceState& R, Real z_L, Real z_R, Real dp_hydro = 0, Real dissipative = 0) {
+  return (z_L * L.u + z_R * R.u + u_star_dp_term(L.p - R.p, dp_hydro, dissipative)) / (z_L + z_R);
 }
 
 struct Pvrs {
@@ -20,7 +20,7 @@ struct Pvrs {
     const Real z_L = L.rho * L.c;
     const Real z_R = R.rho * R.c;
     const Real dp_hydro = 2.0 * L.rho * R.rho / (L.rho + R.rho) * g.g_dr + g.dp_lin;  // rho~ g . (r_b - r_a), or the linear part
-    const Real u_star = pvrs_u_star(L, R, z_L, z_R, dp_hydro);
+    const Real u_star = pvrs_u_star(L, R, z_L, z_R, dp_hydro, g.dissipative);
     const Real p_star = (z_R * L.p + z_L * R.p + z_L * z_R * (L.u - R.u)) / (z_L + z_R);
     return {u_star, p_star};
   }

@@ -7,7 +7,7 @@
 //!   rho~ = 2 rho_L rho_R / (rho_L + rho_R),  c_RL = (c_R rho_R sqrt(rho_R) + c_L rho_L sqrt(rho_L)) / (sqrt(rho_L) + sqrt(rho_R)).
 //! lambda is never formed (0/0 at u_L = u_R): in compression (u_L > u_R) the (u_L - u_R) cancels and
 //!   phi = alpha h (c_a + c_b) rho~ / (2 D r), capped at c_RL / D; in expansion phi = 0.
-//! u* is the unlimited Eq. 4 value.
+//! u* is Eq. 4's (the limiter acts on p* only), with numerics.u_star_dp and u_star_dp_limit (face_state.hpp).
 #pragma once
 
 #include <algorithm>
@@ -53,7 +53,7 @@ struct PvrsLimited {
     const Real inv_z = P * (d_rho * d_s);
     const Real du = L.u - R.u;
     const Real rho_tilde = 2.0 * L.rho * R.rho * (P * (d_z * d_s));
-    const Real u_star = (z_L * L.u + z_R * R.u + (L.p - R.p - rho_tilde * g.g_dr - g.dp_lin)) * inv_z;
+    const Real u_star = (z_L * L.u + z_R * R.u + u_star_dp_term(L.p - R.p, rho_tilde * g.g_dr + g.dp_lin, g.dissipative)) * inv_z;
     // branch-free (the pair loops vectorise): in expansion max(du, 0) = 0 adds exactly nothing
     const Real half_c_RL = 0.5 * (R.c * R.rho * sqrt_rho_R + L.c * L.rho * sqrt_rho_L) * (P * (d_z * d_rho));
     const Real p_star = (z_R * L.p + z_L * R.p) * inv_z +

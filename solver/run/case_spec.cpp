@@ -49,6 +49,7 @@ NumericsSpec read_numerics(const toml::table* t) {
     throw InputError("numerics.well_balanced was replaced by numerics.u_star_dp: well_balanced = true is u_star_dp = "
                      "\"hydrostatic\", false is \"eq4\" (allowed: \"eq4\", \"hydrostatic\", \"renormalised\")");
   n.u_star_dp = r.choice("u_star_dp", n.u_star_dp, {"eq4", "hydrostatic", "renormalised"});
+  n.u_star_dp_limit = r.choice("u_star_dp_limit", n.u_star_dp_limit, {"dissipative", "none"});
   n.dummy_pressure = r.choice("dummy_pressure", n.dummy_pressure, {"per_phase_max", "per_phase", "all_phases"});
   n.cfl = r.real("cfl", n.cfl, 0.0, 1.0, true);
   n.pressure_cutoff = eos::parse_pressure_cutoff(r.string("pressure_cutoff", eos::to_string(n.pressure_cutoff)),
@@ -258,6 +259,7 @@ toml::table to_toml(const CaseSpec& s) {
                                    {"limiter_alpha", n.riemann.limiter_alpha},
                                    {"wall_riemann", n.wall_riemann},
                                    {"u_star_dp", n.u_star_dp},
+                                   {"u_star_dp_limit", n.u_star_dp_limit},
                                    {"dummy_pressure", n.dummy_pressure},
                                    {"cfl", n.cfl},
                                    {"pressure_cutoff", eos::to_string(n.pressure_cutoff)},

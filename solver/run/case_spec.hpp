@@ -37,6 +37,11 @@ struct NumericsSpec {
   //! renormalised gradients, physics/pressure_gradient.hpp: exact for any linear p, one more neighbour sweep per
   //! evaluation). verification/long_run/README.md has the measurements.
   std::string u_star_dp = "hydrostatic";
+  //! Where that term acts [U]: "dissipative" (kept in a pair only where delta = p_L - p_R - Delta has the sign of
+  //! p_L - p_R, the pairs in which it removes energy: its energy rate in a fluid pair is -K (p_L - p_R) delta with
+  //! K > 0, which the removal of Delta makes sign-indefinite; riemann/face_state.hpp) or "none" (everywhere, as
+  //! the paper's Eq. 4). No effect with "eq4" (delta = p_L - p_R) or without gravity and gradients.
+  std::string u_star_dp_limit = "dissipative";
   //! Pressure a fluid particle of phase k meets at a wall dummy [U] (physics/wall_dummy.hpp): "all_phases"
   //! (Eq. 9 summed over water and air, method.md §4), "per_phase" (Eq. 9 over phase-k fluid only: a dummy
   //! above the water line no longer extrapolates the water's hydrostatic gradient into the air) or

@@ -57,6 +57,7 @@ Simulation<D>::Simulation(const run::CaseSpec& spec, Scene<D> scene)
       dummy_rule_(physics::dummy_pressure_rule(spec.numerics.dummy_pressure)),
       well_balanced_(spec.numerics.u_star_dp == "hydrostatic"),
       renormalised_(spec.numerics.u_star_dp == "renormalised"),
+      dp_dissipative_(spec.numerics.u_star_dp_limit == "dissipative"),
       fluid_(std::move(scene.fluid)),
       walls_(std::move(scene.walls)),
       bodies_(std::move(scene.bodies)),
@@ -242,10 +243,10 @@ void Simulation<D>::compute_rates(Real t, std::vector<Real>& drho, std::vector<V
   riemann::visit(spec_.numerics.riemann, [&](const auto& solver) {
     if (spec_.numerics.wall_riemann == "pvrs")
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, riemann::Pvrs{}, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out, shift_div);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, dp_dissipative_, grad_p, rate_scratch_, det, out, shift_div);
     else
       physics::riemann_sph_rates(fluid_, walls_, fluid_cells_, wall_cells_, eos_, W_, solver, solver, g, drho, du,
-                                 body_centres_, body_force_, body_torque_, well_balanced_, grad_p, rate_scratch_, det, out, shift_div);
+                                 body_centres_, body_force_, body_torque_, well_balanced_, dp_dissipative_, grad_p, rate_scratch_, det, out, shift_div);
   });
   if (detect) physics::mark_near_surface(fluid_, fluid_cells_, fs, surface_, rate_scratch_.V);  // V: dead after the sweep
   const auto t2 = Clock::now();

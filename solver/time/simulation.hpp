@@ -102,6 +102,7 @@ class Simulation {
   physics::DummyPressure dummy_rule_;  //!< numerics.dummy_pressure, decided once
   bool well_balanced_;    //!< numerics.u_star_dp == "hydrostatic", decided once
   bool renormalised_;     //!< numerics.u_star_dp == "renormalised", decided once
+  bool dp_dissipative_;   //!< numerics.u_star_dp_limit == "dissipative", decided once
   Fluid<D> fluid_;
   Walls<D> walls_;
   std::vector<RigidBody<D>> bodies_, bodies0_;

@@ -50,11 +50,12 @@ int main(int argc, char** argv) {
     struct RunDef {
       std::string name;
       std::vector<std::string> set;
+      std::string reference;  // non-empty: a reference run (why), expected to fail the growth bound
     };
     std::vector<RunDef> runs;
     for (const toml::table* t : top.tables("run")) {
       sph::io::TableReader r(*t, "run[" + std::to_string(runs.size()) + "]");
-      runs.push_back({r.string("name", std::nullopt), r.strings("set", {}, {})});
+      runs.push_back({r.string("name", std::nullopt), r.strings("set", {}, {}), r.string("reference", std::string())});
       r.finish();
     }
     top.finish();
@@ -149,6 +150,12 @@ int main(int argc, char** argv) {
       den += p_scale * p_scale;
     }
     const std::string tag = run.name + ": ";
+    if (!run.reference.empty()) {  // the growth check must be able to fail: it does on this run
+      log.at_least(tag + "max over t of (E(t) - E(t_ref)) / (M g H / 2) exceeds the growth bound", std::max(growth_max, E1 - E_ref) / E_scale,
+                   b_G.max, "a reference run, not a recommended configuration (" + run.reference + "): it must exceed the bound " +
+                   std::to_string(b_G.max) + (failure.empty() ? "" : "; the run failed: " + failure));
+      continue;
+    }
     log.holds(tag + "run completed", failure.empty(), failure.empty() ? "ran to t_end" : "the run failed: " + failure);
     log.at_least(tag + "steps run", static_cast<double>(sim.step_count()), static_cast<double>(min_steps), "issue 7: at least 1e5 steps");
     log.at_most(tag + "|E(t_end) - E(t_ref)| / (M g H / 2)", std::fabs(E1 - E_ref) / E_scale, b_E.max, b_E.why);

@@ -4,6 +4,7 @@
 //! Monaghan's artificial-viscosity form in compression, respects its cap; typical phi values.
 #define BOOST_TEST_MODULE riemann
 #include <cmath>
+#include <random>
 
 #include "core/error.hpp"
 #include "eos/tait.hpp"
@@ -188,6 +189,58 @@ BOOST_AUTO_TEST_CASE(well_balanced_pair_at_rest) {
   const StarState a = PvrsLimited{0.03}(L, R, geo), b = PvrsLimited{0.03}.solve(L, R, geo, std::sqrt(L.rho), std::sqrt(R.rho));
   SPH_CHECK(log().at_most("pvrs_limited solve() = operator()", std::fabs(a.p_star - b.p_star) + std::fabs(a.u_star - b.u_star), 0.0,
                           "the same arithmetic with the square roots passed in (the rate sweep keeps them per particle)"));
+}
+
+BOOST_AUTO_TEST_CASE(dissipative_u_star_term) {
+  // numerics.u_star_dp_limit = "dissipative" (face_state.hpp): Eq. 4's term delta = p_L - p_R - rho~ g_dr is kept
+  // where it has the sign of p_L - p_R (its energy rate -K (p_L - p_R) delta is then <= 0) and dropped otherwise.
+  // A vertical pair at rest (b below a, dz = 1 mm) with p_L - p_R = 1.5 and 0.5 times the hydrostatic difference:
+  // delta = +0.5 and -0.5 times it, kept and dropped; with "none" both kept; without gravity always kept.
+  const double g = 9.81, dz = 1e-3, h = 1.2e-3;
+  FaceState L = state(kWater, 1000.1, 0.0), R = state(kWater, 1000.0, 0.0);
+  const double rho_t = 2.0 * L.rho * R.rho / (L.rho + R.rho), hydro = rho_t * g * dz, Zs = L.rho * L.c + R.rho * R.c;
+  const auto u_of = [&](double ratio, double g_dr, double dis, bool limited) {
+    FaceState Lr = L;
+    Lr.p = R.p + ratio * hydro;
+    const PairGeometry geo = PairGeometry::with_inv_r(h, dz, 1.0 / dz, g_dr, 0.0, dis);
+    return limited ? PvrsLimited{0.03}(Lr, R, geo).u_star : Pvrs{}(Lr, R, geo).u_star;
+  };
+  for (const bool limited : {false, true}) {
+    const std::string n = limited ? "pvrs_limited" : "pvrs";
+    SPH_CHECK(log().at_most(n + ": delta with the sign of p_L - p_R is kept (u* = 0.5 rho~ g dz / (Z_L + Z_R))",
+                            rel(u_of(1.5, g * dz, 1, limited), 0.5 * hydro / Zs), 1e-9, "the pair dissipates: the term acts"));
+    SPH_CHECK(log().at_most(n + ": delta against the sign of p_L - p_R is dropped (u* = 0)", std::fabs(u_of(0.5, g * dz, 1, limited)) / (hydro / Zs),
+                            0.0, "the term would feed energy in: dropped exactly"));
+    SPH_CHECK(log().at_most(n + ": with u_star_dp_limit = \"none\" it is kept (u* = -0.5 rho~ g dz / (Z_L + Z_R))",
+                            rel(u_of(0.5, g * dz, 0, limited), -0.5 * hydro / Zs), 1e-9, "the paper's Eq. 4 form everywhere"));
+    SPH_CHECK(log().at_most(n + ": without gravity the limit changes nothing (delta = p_L - p_R)",
+                            std::fabs(u_of(0.5, 0.0, 1, limited) - u_of(0.5, 0.0, 0, limited)), 0.0, "dp * dp > 0: always kept"));
+  }
+  // over random pairs the kept term times (p_L - p_R) is never negative (the energy argument, exactly), and both
+  // solvers' u* is (Z_L u_L + Z_R u_R + that term) / (Z_L + Z_R) to round-off
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double worst = 0.0, worst_u = 0.0;
+  int dropped = 0;
+  for (int k = 0; k < 100000; ++k) {  // densities within 1e-7: p_L - p_R ~ 13 Pa, of the order of rho~ g dz (10 Pa)
+    const FaceState Lk = state(kWater, 1000.0 * (1.0 + 1e-7 * U(rng)), U(rng)), Rk = state(kWater, 1000.0 * (1.0 + 1e-7 * U(rng)), U(rng));
+    const double g_dr = g * dz * U(rng);
+    const double r_t = 2.0 * Lk.rho * Rk.rho / (Lk.rho + Rk.rho);
+    const PairGeometry geo = PairGeometry::with_inv_r(h, dz, 1.0 / dz, g_dr, 0.0, 1.0);
+    const double zL = Lk.rho * Lk.c, zR = Rk.rho * Rk.c, dp = Lk.p - Rk.p;
+    const double kept = u_star_dp_term(dp, r_t * g_dr, 1.0);
+    dropped += kept == 0.0 ? 1 : 0;
+    worst = std::min(worst, dp * kept);
+    const double u_ref = (zL * Lk.u + zR * Rk.u + kept) / (zL + zR), u_scale = (std::fabs(zL * Lk.u) + std::fabs(zR * Rk.u) + std::fabs(kept)) / (zL + zR);
+    for (const double u : {PvrsLimited{0.03}(Lk, Rk, geo).u_star, Pvrs{}(Lk, Rk, geo).u_star})
+      worst_u = std::max(worst_u, std::fabs(u - u_ref) / u_scale);
+  }
+  SPH_CHECK(log().at_least("min over 1e5 random pairs of (p_L - p_R) delta_kept [Pa^2]", worst, 0.0,
+                           "the kept term never has the opposite sign of p_L - p_R: its energy rate -K (p_L - p_R) delta is <= 0"));
+  SPH_CHECK(log().at_most("max over the pairs of |u* - (Z_L u_L + Z_R u_R + delta_kept)/(Z_L + Z_R)| / scale", worst_u, 1e-13,
+                          "both solvers use the kept term (round-off of the division-saving form)"));
+  SPH_CHECK(log().at_least("fraction of the random pairs whose term is dropped", dropped / 1e5, 0.05,
+                           "the sample must exercise both branches (densities chosen so that p_L - p_R ~ rho~ g dz)"));
 }
 
 BOOST_AUTO_TEST_CASE(registry_names) {

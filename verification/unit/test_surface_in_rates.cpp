@@ -90,7 +90,7 @@ Comparison compare(bool with_air) {
   du.resize(f.x.size());
   sph::physics::RateScratch rs;
   sph::physics::riemann_sph_rates(f, w, cells, wall_cells, eos, W, sph::riemann::PvrsLimited{0.03}, sph::riemann::Pvrs{}, g, drho, du,
-                                  std::vector<Vec<2>>{}, body_force, body_torque, true, static_cast<const Vec<2>*>(nullptr), rs, &prm, &fused);
+                                  std::vector<Vec<2>>{}, body_force, body_torque, true, true, static_cast<const Vec<2>*>(nullptr), rs, &prm, &fused);
   sph::physics::mark_near_surface(f, cells, prm, fused, rs.V);
 
   // div(delta r) for a random water shift field (air: 0), as the corrector's sweep forms it, against brute force
@@ -100,7 +100,7 @@ Comparison compare(bool with_air) {
   std::vector<Real> div(f.x.size(), -1.0);
   const sph::physics::ShiftDivergence sd{dr[0].data(), 1.0 / 1000.0, div.data()};
   sph::physics::riemann_sph_rates(f, w, cells, wall_cells, eos, W, sph::riemann::PvrsLimited{0.03}, sph::riemann::Pvrs{}, g, drho, du,
-                                  std::vector<Vec<2>>{}, body_force, body_torque, true, static_cast<const Vec<2>*>(nullptr), rs, nullptr,
+                                  std::vector<Vec<2>>{}, body_force, body_torque, true, true, static_cast<const Vec<2>*>(nullptr), rs, nullptr,
                                   static_cast<sph::physics::SurfaceField<2>*>(nullptr), &sd);
   Comparison c;
   for (std::size_t a = 0; a < f.x.size(); ++a) {

@@ -6,9 +6,12 @@ probes = system("awk '/^# t/ {for (i = 3; i <= NF; i++) {s = $i; sub(/^p_/, \"\"
 np = words(probes)
 set xlabel "t on the paper's clock [ms]"
 set ylabel "probe pressure [MPa]"
-set output dir.'/probes_base.pdf'
-set title "point ".base.": every probe" noenhanced
-plot for [k=1:np] dir.'/series_'.base.'.dat' u ($1*1e3):(column(k+1)/1e6) w l ls k t word(probes, k)
+# (a collect measures only the points run with the current configuration: the base point's series may be missing)
+if (np > 0) {
+  set output dir.'/probes_base.pdf'
+  set title "point ".base.": every probe" noenhanced
+  plot for [k=1:np] dir.'/series_'.base.'.dat' u ($1*1e3):(column(k+1)/1e6) w l ls k t word(probes, k)
+}
 set output dir.'/first_probe_points.pdf'
 set title "probe ".word(probes, 1)." at every study point" noenhanced
 plot for [k=1:words(pts)] dir.'/series_'.word(pts, k).'.dat' u ($1*1e3):($2/1e6) w l ls k t word(pts, k) noenhanced

@@ -235,6 +235,11 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
            << r.v_contact << " " << r.V_max << " " << r.p_bubble_max << "\n";
     res[p.name] = r;
   }
+  std::size_t n_ok = 0;
+  for (const auto& [name, r] : res) n_ok += r.ok ? 1 : 0;
+  // (scripts/validate reads this line: a collect apart with no point measured is left out of the report)
+  std::cout << "panel-study " << base.id << ": " << n_ok << " of " << res.size()
+            << " points measured (the others not run to completion with the current configuration)\n";
 
   // ---- checks (study.toml [checks.*]) ----
   io::TableReader ck(checks, "checks");

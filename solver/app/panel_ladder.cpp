@@ -136,6 +136,10 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   for (std::size_t k = 0; k < n; ++k) info << (k ? ", " : " ") << harness::fmt(1e3 * dx[k], 3);
   info << "~mm, each started with the panel's pivot " << 1e3 * L.start_gap << "~mm above the water (times on the paper's clock). "
        << harness::latex_escape(L.why) << "\n";
+  std::size_t n_ok = 0;
+  for (const auto& r : res) n_ok += r.ok ? 1 : 0;
+  std::cout << "panel-study " << base.id << " ladder: " << n_ok << " of " << res.size()
+            << " rungs measured (the others not run to completion with the current configuration)\n";
   std::cout << "panel-study " << base.id << " ladder: " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";
   return log.failures() > 0 ? 1 : 0;
 }

@@ -81,8 +81,8 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
   PointResult r;
   const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
   r.status = run::cached_run_status(dir.string(), io::fnv1a_hex(run::resolved_text(spec)));
-  if (fs::is_directory(dir)) validate::mark_used(dir.string());  // (a point not run gets no empty folder)
-  if (r.status != "completed") return r;
+  if (r.status != "completed") return r;  // (not used: a folder of another configuration is not listed as reused)
+  validate::mark_used(dir.string());
   r.ok = true;
   const double t_skip = s.skipped_time(p);
   const double dx = spec.run.dx;

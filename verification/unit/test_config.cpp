@@ -90,6 +90,7 @@ BOOST_AUTO_TEST_CASE(one_rule_each) {
       {"unknown dummy-pressure rule", "numerics.dummy_pressure=\"mixed\"", "numerics.dummy_pressure"},
       {"unknown u* pressure term", "numerics.u_star_dp=\"balanced\"", "numerics.u_star_dp"},
       {"the replaced well_balanced key", "numerics.well_balanced=true", "numerics.u_star_dp"},
+      {"unknown limit of the u* pressure term", "numerics.u_star_dp_limit=\"always\"", "numerics.u_star_dp_limit"},
       {"probe with both at and position", "probe.p.at=\"P1\"", "probe[0].at"},
       {"negative sensor diameter", "probe.p.diameter=-0.01", "probe[0].diameter"},
       {"sensor diameter without a normal", "probe.p.diameter=0.01", "probe[0].normal"},

@@ -51,7 +51,8 @@ struct PairGeometry {
 //! still zero at rest.
 inline Real u_star_dp_term(Real dp, Real Delta, Real dissipative) {
   const Real delta = dp - Delta;
-  return (dissipative == 0 || dp * delta > 0) ? delta : Real(0);
+  const bool keep = (dp * delta > 0) | (dissipative == 0);  // no short circuit: a blend in the vectorised pair loop
+  return keep ? delta : Real(0);
 }
 
 //! Star (interface) values: normal velocity u* [m/s] and pressure p* [Pa].

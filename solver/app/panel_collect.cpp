@@ -67,27 +67,8 @@ double crossing_time(const Trajectory& tr, const Vec<2>& x0, double y_s, double 
   return kNaN;
 }
 
-std::string f3(double v) { return harness::fmt(v, 3); }
-std::string f4(double v) { return harness::fmt(v, 4); }
-
-}  // namespace
-
-//! Measures the run folder `dir` of point p of study s (its tier's overrides): events, probe pulses, the trapped
-//! air; writes series_<tag>.dat and bubble_<tag>.dat into out_dir, a row per probe into `peaks`, and (fields) the
-//! field pictures and points_base.csv. r.ok is false (nothing measured) unless the run completed with the current
-//! configuration.
-PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& out_dir,
-                                const std::string& tag, std::ostream& peaks, bool fields) {
-  PointResult r;
-  const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
-  r.status = run::cached_run_status(dir.string(), io::fnv1a_hex(run::resolved_text(spec)));
-  if (r.status != "completed") return r;  // (not used: a folder of another configuration is not listed as reused)
-  validate::mark_used(dir.string());
-  r.ok = true;
-  const double t_skip = s.skipped_time(p);
-  const double dx = spec.run.dx;
-  const double y_s = std::floor(spec.geometry["water_depth"].value<double>().value() / dx + 1e-9) * dx;
-  const auto pts = read_points(dir / "points.csv");
+//! A run's body trajectory from its bodies.csv, with the t = 0 sample of points.csv prepended.
+Trajectory read_trajectory(const fs::path& dir) {
   const Table bodies = validate::read_table((dir / "bodies.csv").string());
   Trajectory tr;
   for (const auto& row : bodies.rows) {
@@ -106,6 +87,77 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
     tr.th.insert(tr.th.begin(), tr.th.front() - t1 * row0[bodies.col("omega")]);
     tr.vy.insert(tr.vy.begin(), tr.vy.front());
   }
+  return tr;
+}
+
+//! The air in the quadrilateral bubble_0..3 (moving with the panel) at every snapshot of `dir` (run clock); without
+//! snapshots (a run restored from its record) the rows of dir/air_region.dat, which --record wrote from them.
+std::vector<AirSample> air_region(const run::CaseSpec& spec, const fs::path& dir, const std::map<std::string, Vec<2>>& pts,
+                                  const Trajectory& tr) {
+  std::vector<AirSample> out;
+  const auto files = validate::snapshot_files(dir.string());
+  if (files.empty()) {
+    if (!fs::exists(dir / kAirRegionFile)) return out;
+    const Table t = validate::read_table((dir / kAirRegionFile).string());
+    for (const auto& row : t.rows)
+      out.push_back({row[t.col("t")], row[t.col("air_area")], row[t.col("mean_air_p")], static_cast<long>(row[t.col("n_air")])});
+    return out;
+  }
+  const double rho0_air = spec.phases.size() > 1 ? spec.phases[1].rho0 : kNaN, dx = spec.run.dx;
+  for (const auto& [t, path] : files) {
+    cases::Polygon2 quad;
+    for (int k = 0; k < 4; ++k) quad.v.push_back(tr.at(t, pts.at("bubble_" + std::to_string(k))));
+    const validate::Snapshot snap = validate::read_snapshot(path, t);
+    AirSample a{t, 0.0, kNaN, 0};
+    double ps = 0;
+    for (std::size_t i = 0; i < snap.phase.size(); ++i) {
+      if (static_cast<int>(snap.phase[i]) != 1 || !quad.inside(Vec<2>(snap.x[3 * i], snap.x[3 * i + 1]))) continue;
+      a.area += rho0_air * dx * dx / snap.rho[i];
+      ps += snap.p[i];
+      ++a.n;
+    }
+    if (a.n > 0) a.p_mean = ps / a.n;
+    out.push_back(a);
+  }
+  return out;
+}
+
+std::string f3(double v) { return harness::fmt(v, 3); }
+std::string f4(double v) { return harness::fmt(v, 4); }
+
+}  // namespace
+
+void write_air_region(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& file) {
+  const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
+  const auto pts = read_points(dir / "points.csv");
+  std::ofstream f(file);
+  f << "# slamsph panel-study " << spec.id << " point " << p.name << " (" << dir.filename().string() << "): air in the region between"
+       " the dents below the face (bubble_0..3 of points.csv, moving with the panel) at every snapshot, written by --record from"
+       " the snapshots of the run (git " << kGitSha << ")\n# area = sum rho0_air dx^2 / rho [m^2 per metre]; t on the run clock\n"
+       "t[s],air_area[m^2],mean_air_p[Pa],n_air\n";
+  f.precision(17);
+  if (pts.count("bubble_0"))
+    for (const AirSample& a : air_region(spec, dir, pts, read_trajectory(dir))) f << a.t << "," << a.area << "," << a.p_mean << "," << a.n << "\n";
+  if (!f) throw InputError("panel-study --record: cannot write " + file.string());
+}
+
+//! Measures the run folder `dir` of point p of study s (its tier's overrides): events, probe pulses, the trapped
+//! air; writes series_<tag>.dat and bubble_<tag>.dat into out_dir, a row per probe into `peaks`, and (fields) the
+//! field pictures and points_base.csv. r.ok is false (nothing measured) unless the run completed with the current
+//! configuration.
+PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& out_dir,
+                                const std::string& tag, std::ostream& peaks, bool fields) {
+  PointResult r;
+  const run::CaseSpec spec = run::load_case(s.case_file, s.overrides(p));
+  r.status = run::cached_run_status(dir.string(), io::fnv1a_hex(run::resolved_text(spec)));
+  if (r.status != "completed") return r;  // (not used: a folder of another configuration is not listed as reused)
+  validate::mark_used(dir.string());
+  r.ok = true;
+  const double t_skip = s.skipped_time(p);
+  const double dx = spec.run.dx;
+  const double y_s = std::floor(spec.geometry["water_depth"].value<double>().value() / dx + 1e-9) * dx;
+  const auto pts = read_points(dir / "points.csv");
+  const Trajectory tr = read_trajectory(dir);
   r.t_contact = crossing_time(tr, pts.at("lowest"), y_s, t_skip);
   if (pts.count("bubble_2")) r.t_right_dent = crossing_time(tr, pts.at("bubble_2"), y_s, t_skip);
   r.t_left_corner = crossing_time(tr, pts.at("left_corner"), y_s, t_skip);
@@ -147,31 +199,19 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
     for (const auto& c : curves) ser << " " << c.y[i];
     ser << "\n";
   }
-  // trapped air between the dents, from the snapshots
+  // trapped air between the dents: from the snapshots, or from air_region.dat where a restored record has none
   std::ofstream bub(out_dir / ("bubble_" + tag + ".dat"));
   bub << "# panel-study " << spec.id << " point " << p.name << ": air in the region between the dents below the face (moves with the"
          " panel), from the snapshots; area = sum rho0_air dx^2 / rho [m^2 per metre], git " << kGitSha
       << "\n# t_paper[s] air_area[m^2] mean_air_p[Pa] n_air\n";
   if (pts.count("bubble_0")) {
-    const double rho0_air = spec.phases.size() > 1 ? spec.phases[1].rho0 : kNaN;
     const double t_close = std::isnan(r.t_right_dent) ? 1e9 : r.t_right_dent;
-    for (const auto& [t, path] : validate::snapshot_files(dir.string())) {
-      cases::Polygon2 quad;
-      for (int k = 0; k < 4; ++k) quad.v.push_back(tr.at(t, pts.at("bubble_" + std::to_string(k))));
-      const validate::Snapshot snap = validate::read_snapshot(path, t);
-      double V = 0, ps = 0;
-      long n = 0;
-      for (std::size_t i = 0; i < snap.phase.size(); ++i) {
-        if (static_cast<int>(snap.phase[i]) != 1 || !quad.inside(Vec<2>(snap.x[3 * i], snap.x[3 * i + 1]))) continue;
-        V += rho0_air * dx * dx / snap.rho[i];
-        ps += snap.p[i];
-        ++n;
-      }
-      const double tp = t + t_skip, pm = n > 0 ? ps / n : kNaN;
-      bub << tp << " " << V << " " << pm << " " << n << "\n";
-      if (tp >= t_close && n > 0) {
-        if (std::isnan(r.V_max) || V > r.V_max) r.V_max = V;
-        if (std::isnan(r.p_bubble_max) || pm > r.p_bubble_max) r.p_bubble_max = pm;
+    for (const AirSample& a : air_region(spec, dir, pts, tr)) {
+      const double tp = a.t + t_skip;
+      bub << tp << " " << a.area << " " << a.p_mean << " " << a.n << "\n";
+      if (tp >= t_close && a.n > 0) {
+        if (std::isnan(r.V_max) || a.area > r.V_max) r.V_max = a.area;
+        if (std::isnan(r.p_bubble_max) || a.p_mean > r.p_bubble_max) r.p_bubble_max = a.p_mean;
       }
     }
     // field pictures of the base point at the paper's instants (nearest snapshot); its named points

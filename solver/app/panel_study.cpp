@@ -6,7 +6,8 @@
 //! per process: make validate -jN, GNU parallel, a job array). --collect measures every point and
 //! evaluates the checks; without --point or --collect the points run one after another, then collect.
 //! --ladder / --rung DX: the resolution ladder of study.toml [ladder] instead (one point at several spacings,
-//! OUT/<point>_dx<mm>mm; collected by panel_ladder.cpp).
+//! OUT/<point>_dx<mm>mm; collected by panel_ladder.cpp). --record / --restore: the records of long runs
+//! (panel_records.cpp).
 //!
 //! Start: the paper starts the panel with U at `start_height` (pivot above the water). A tier may start
 //! it lower, at `start_gap`, with the velocity of a gravity-only fall from start_height,
@@ -194,7 +195,7 @@ void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string
 }
 
 int run_panel_study(const Args& args) {
-  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point", "--rung"}, {"--list", "--collect", "--ladder", "--setup-only"});
+  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point", "--rung"}, {"--list", "--collect", "--ladder", "--setup-only", "--record", "--restore"});
   if (cli.help) {
     std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N] [--wall-time S]\n"
                  "  --list     print the study points, one per line\n"
@@ -205,6 +206,10 @@ int run_panel_study(const Args& args) {
                  "             ladder.start_gap; --tier is not used): run the rungs not run yet, then collect them into OUT/ladder;\n"
                  "             with --collect only collect\n"
                  "  --rung DX  run the ladder's rung at spacing DX [m] only (one of ladder.dx; OUT/<point>_dx<mm>mm)\n"
+                 "  --record   copy every completed run of this tier (with --ladder: every rung) made with the current\n"
+                 "             configuration and solver code from OUT into DIR/records/<folder>/, without its snapshots\n"
+                 "  --restore  copy every record of DIR/records with the current configuration and solver code into OUT,\n"
+                 "             where OUT has no run of that folder (make validate does this first; README)\n"
                  "  --setup-only  build every point's initial state at this tier (or --point's; with --ladder every rung's,\n"
                  "             with --rung that rung's), take no step, write nothing:\n"
                  "             exit 0 when every point would start, 2 with the set-up error otherwise (--out not needed)\n";
@@ -258,6 +263,13 @@ int run_panel_study(const Args& args) {
     return 0;
   }
   if (out.empty()) throw InputError("panel-study needs --out OUT");
+  const bool record = cli.flags.count("--record") > 0, restore = cli.flags.count("--restore") > 0;
+  if (record || restore) {
+    if (record && restore) throw InputError("--record and --restore go one at a time");
+    if (collect || !point.empty() || !rung.empty()) throw InputError("--record and --restore act on every point (or with --ladder every rung): no --collect, --point or --rung");
+    fs::create_directories(out);
+    return record ? record_panel_runs(s, out, ladder) : restore_panel_runs(s, out, ladder);
+  }
   fs::create_directories(out);
   if (!rung.empty()) {
     const PanelStudy r = rung_study(s, rung_dx());

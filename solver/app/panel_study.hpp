@@ -76,6 +76,14 @@ struct PointResult {
   double V_max = kNaN, p_bubble_max = kNaN;
 };
 
+//! The air in the region between the dents at one snapshot (run clock [s], area [m^2 per metre], mean pressure [Pa]).
+struct AirSample {
+  double t = 0, area = 0, p_mean = 0;
+  long n = 0;  //!< air particles in the region
+};
+//! The file of a run folder that holds its AirSample rows when its snapshots are not there (a restored record).
+inline constexpr const char* kAirRegionFile = "air_region.dat";
+
 PanelStudy read_panel_study(const std::string& dir, const std::string& tier);
 void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string& out, const StudyCli& cli);
 PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const std::filesystem::path& dir,
@@ -88,6 +96,15 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out);
 //! The LaTeX note under a peak table: the probes with a gap in their pulse window ("where time", e.g. "U5.5_d4 P1 0.12~ms";
 //! `where` already LaTeX), and what the measures do with a gap.
 std::string gap_note(const std::vector<std::string>& gaps);
+//! Writes the AirSample rows of point p's run folder `dir` (from its snapshots) into `file`, self-described, at full precision.
+void write_air_region(const PanelStudy& s, const PanelPoint& p, const std::filesystem::path& dir, const std::filesystem::path& file);
+//! `panel-study --record`: copies every completed run of the current configuration and solver code (the tier's points, or
+//! with `ladder` the rungs) from OUT into DIR/records/<folder>/ without its snapshots (run.json, the resolved
+//! configuration, points, bodies, probes and air_region.dat); 0, or 1 when a run could not be recorded.
+int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder);
+//! `panel-study --restore`: copies every record of DIR/records made with this configuration and solver code into OUT,
+//! where OUT holds no run of that folder yet; says what it restored and what not, and why. 0.
+int restore_panel_runs(const PanelStudy& s, const std::string& out, bool ladder);
 //! Measures every point, writes the tables and figures' data, records the checks; 1 when one failed.
 int collect_panel_study(const PanelStudy& s, const std::string& out);
 

@@ -44,4 +44,10 @@ MinBound read_min_bound(const toml::table& table, const std::string& path, const
   return out;
 }
 
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 }  // namespace sph::harness

@@ -27,6 +27,9 @@ struct MinBound {
   std::string why;
 };
 
+//! `s` as one word of a POSIX shell command line (single-quoted), for the studies that run the slamsph executable.
+std::string shell_quote(const std::string& s);
+
 //! Parses the arguments, creates `out`, reads checks.toml; throws InputError with the usage line.
 StudyArgs parse_study_args(int argc, char** argv, const std::string& name);
 

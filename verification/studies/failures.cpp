@@ -21,12 +21,8 @@
 
 namespace {
 namespace fs = std::filesystem;
+using sph::harness::shell_quote;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -116,13 +112,13 @@ int main(int argc, char** argv) {
         text.replace(at, rewrite[1].size(), rewrite[2]);
         std::ofstream(file) << text;
       }
-      std::string cmd = "cd " + quote(root.string()) + " && env";
-      for (const auto& e : env) cmd += " " + quote(e);
-      cmd += " " + quote(script.empty() ? exe.string() : script);
-      for (const auto& s : a) cmd += " " + quote(s);
-      if (with_out) cmd += " --out " + quote((dir / "run").string());
+      std::string cmd = "cd " + shell_quote(root.string()) + " && env";
+      for (const auto& e : env) cmd += " " + shell_quote(e);
+      cmd += " " + shell_quote(script.empty() ? exe.string() : script);
+      for (const auto& s : a) cmd += " " + shell_quote(s);
+      if (with_out) cmd += " --out " + shell_quote((dir / "run").string());
       if (script.empty()) cmd += " --threads 2";
-      cmd += " > " + quote((dir / "output.log").string()) + " 2>&1";
+      cmd += " > " + shell_quote((dir / "output.log").string()) + " 2>&1";
       const int status = std::system(cmd.c_str());
       const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
       const std::string text = slurp(dir / "output.log");

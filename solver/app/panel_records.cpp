@@ -1,0 +1,133 @@
+//! \file panel_records.cpp
+//! \brief `slamsph panel-study DIR ... --record | --restore`: the records of a panel study's
+//! long runs. A paper-tier point or a fine ladder rung takes hours on two cores; its run folder (gigabytes of
+//! snapshots) lives in the build tree, which a fresh clone does not have. --record keeps what the collect measures of a
+//! completed run (run.json, config.resolved.toml, points.csv, bodies.csv, probes.csv, and the trapped-air series
+//! air_region.dat computed from the snapshots) in DIR/records/<run folder>/, small enough to commit; --restore copies a
+//! record back into OUT where OUT has no run of that folder, so that `make validate` on a fresh clone collects it as
+//! the run it is. A record is made and restored only for the configuration it was run with (run.json's configuration
+//! hash) and the solver code of this build (its solver hash: the SHA-1 of solver/ outside solver/app/ and
+//! solver/harness/, uncommitted changes included): a record of other numerics is refused by name, and that point runs
+//! again. The field pictures need the snapshots: a restored base point has none (the report says so).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "app/panel_study.hpp"
+#include "core/error.hpp"
+#include "io/table_reader.hpp"
+#include "run/case_spec.hpp"
+#include "run/runner.hpp"
+#include "version.hpp"
+
+namespace sph::app {
+
+namespace {
+namespace fs = std::filesystem;
+
+//! The files a record keeps (besides air_region.dat): what the collect reads of a run.
+constexpr const char* kRecordFiles[] = {"run.json", "config.resolved.toml", "points.csv", "bodies.csv", "probes.csv"};
+//! Written into a restored folder: where it came from.
+constexpr const char* kRestoredNote = "restored.txt";
+
+bool has(const std::string& json, const std::string& key, const std::string& value) {
+  return json.find("\"" + key + "\": " + value) != std::string::npos;
+}
+
+//! Why the run in `dir` (a run folder or a record) cannot be recorded or restored for this configuration and this
+//! build's solver code; "" when it can.
+std::string unusable(const fs::path& dir, const std::string& config_hash) {
+  const std::string j = run::read_text((dir / "run.json").string());
+  if (j.empty()) return "no run.json";
+  if (run::cached_run_status(dir.string(), config_hash) != "completed")
+    return has(j, "config_hash", "\"" + config_hash + "\"") ? "not completed" : "another configuration (the case or study file changed)";
+  if (!has(j, "solver_hash", "\"" + std::string(kSolverHash) + "\""))
+    return "other solver code (this build's solver hash is " + std::string(kSolverHash) + ")";
+  return "";
+}
+
+//! Every run folder the command acts on: the tier's points, or the ladder's rungs; with the study of each.
+std::vector<std::pair<PanelStudy, PanelPoint>> folders(const PanelStudy& s, bool ladder) {
+  std::vector<std::pair<PanelStudy, PanelPoint>> out;
+  if (ladder)
+    for (double d : s.ladder.dx) {
+      PanelStudy r = rung_study(s, d);
+      const PanelPoint p = r.points.front();
+      out.emplace_back(std::move(r), p);
+    }
+  else
+    for (const auto& p : s.points) out.emplace_back(s, p);
+  return out;
+}
+
+void copy_over(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw InputError("panel-study: cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+}
+
+}  // namespace
+
+int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) {
+  int recorded = 0, refused = 0;
+  for (const auto& [st, p] : folders(s, ladder)) {
+    const fs::path dir = st.run_dir(out, p), rec = fs::path(s.dir) / "records" / dir.filename();
+    if (!fs::exists(dir)) continue;  // not run here: nothing to say
+    const std::string hash = io::fnv1a_hex(run::resolved_text(run::load_case(st.case_file, st.overrides(p))));
+    const std::string why = unusable(dir, hash);
+    if (!why.empty()) {
+      std::cout << "panel-study --record: " << dir.string() << " not recorded: " << why << "\n";
+      ++refused;
+      continue;
+    }
+    fs::create_directories(rec);
+    for (const char* f : kRecordFiles) copy_over(dir / f, rec / f);
+    if (validate::snapshot_files(dir.string()).empty()) {  // itself restored: its air_region.dat is the record's
+      if (!fs::exists(dir / kAirRegionFile))
+        throw InputError("panel-study --record: " + dir.string() + " has neither snapshots nor " + kAirRegionFile);
+      copy_over(dir / kAirRegionFile, rec / kAirRegionFile);
+    } else {
+      write_air_region(st, p, dir, rec / kAirRegionFile);
+    }
+    std::cout << "panel-study --record: " << dir.string() << " -> " << rec.string() << "\n";
+    ++recorded;
+  }
+  std::cout << "panel-study --record: " << recorded << " recorded, " << refused << " not" << std::endl;
+  return refused > 0 ? 1 : 0;
+}
+
+int restore_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) {
+  int restored = 0;
+  for (const auto& [st, p] : folders(s, ladder)) {
+    const fs::path dir = st.run_dir(out, p), rec = fs::path(s.dir) / "records" / dir.filename();
+    if (!fs::exists(rec / "run.json")) continue;
+    const std::string hash = io::fnv1a_hex(run::resolved_text(run::load_case(st.case_file, st.overrides(p))));
+    const std::string why = unusable(rec, hash);
+    if (!why.empty()) {
+      std::cout << "panel-study --restore: the record " << rec.string() << " is not used: " << why << " (the run is made again)\n";
+      continue;
+    }
+    bool own = false;  // OUT holds a run of this folder (completed, interrupted
+                       // with a checkpoint, failed): left alone
+    if (fs::exists(dir))
+      for (const auto& e : fs::directory_iterator(dir)) own = own || e.path().filename() != "used.stamp";
+    if (own) {
+      if (run::cached_run_status(dir.string(), hash) != "completed")
+        std::cout << "panel-study --restore: the record " << rec.string() << " is not used: " << dir.string()
+                  << " holds a run of its own (remove that folder to use the "
+                     "record)\n";
+      continue;
+    }
+    fs::create_directories(dir);
+    for (const char* f : kRecordFiles) copy_over(rec / f, dir / f);
+    copy_over(rec / kAirRegionFile, dir / kAirRegionFile);
+    std::ofstream(dir / kRestoredNote) << "restored from " << rec.string() << " by slamsph panel-study --restore (git " << kGitSha
+                                       << "): a record of a completed run without its snapshots\n";
+    std::cout << "panel-study --restore: " << rec.string() << " -> " << dir.string() << "\n";
+    ++restored;
+  }
+  std::cout << "panel-study --restore: " << restored << " restored" << std::endl;
+  return 0;
+}
+
+}  // namespace sph::app

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       fs::copy_file(src / "panel.toml", d / "panel.toml");  // follows the link to validation/lng_panel/panel.toml
       return d;
     };
-    for (const char* d : {"runs", "restored", "other_solver", "other_config", "own_run"}) fs::remove_all(out / d);
+    for (const char* d : {"runs", "restored", "rerecord", "other_solver", "other_config", "own_run"}) fs::remove_all(out / d);
     const fs::path study = study_copy("study"), runs = out / "runs", restored = out / "restored";
     const std::string folder = "U5.5_d4_default";
     const std::string base = " --tier default --threads 1";
@@ -140,6 +140,19 @@ int main(int argc, char** argv) {
     log.holds("--restore leaves a folder holding the run alone",
               r.code == 0 && r.text.find("0 restored") != std::string::npos && r.text.find("not used") == std::string::npos,
               "the folder holds the completed run already (" + r.text + ")");
+
+    // a restored run (no snapshots) recorded again: its air_region.dat is the record's, the record the same
+    {
+      const fs::path s5 = study_copy("rerecord");
+      r = slamsph(shell_quote(s5.string()) + base + " --record --out " + shell_quote(restored.string()));
+      const fs::path rec2 = s5 / "records" / folder;
+      bool same = r.code == 0;
+      for (const char* f : {"run.json", "config.resolved.toml", "points.csv", "bodies.csv", "probes.csv", "air_region.dat"})
+        same = same && fs::exists(rec2 / f) && slurp(rec2 / f) == slurp(rec / f);
+      log.holds("a restored run records to the same record", same,
+                "a folder without snapshots keeps its air_region.dat: recording it again gives the record it came from, file for file (" +
+                    r.text + ")");
+    }
 
     // 4. refusals: another solver hash, another configuration, a run of its own in OUT, an interrupted run
     if (!fs::exists(rec / "run.json")) {

@@ -46,18 +46,33 @@ std::string unusable(const fs::path& dir, const std::string& config_hash) {
   return "";
 }
 
-//! Every run folder the command acts on: the tier's points, or the ladder's rungs; with the study of each.
-std::vector<std::pair<PanelStudy, PanelPoint>> folders(const PanelStudy& s, bool ladder) {
-  std::vector<std::pair<PanelStudy, PanelPoint>> out;
+//! One run folder the command acts on: its study (the tier's, or a rung's), point, folder in OUT, record folder and
+//! configuration hash.
+struct Folder {
+  PanelStudy study;
+  PanelPoint point;
+  fs::path dir, rec;
+  std::string hash;
+};
+
+//! Every run folder the command acts on: the tier's points, or the ladder's rungs.
+std::vector<Folder> folders(const PanelStudy& s, const std::string& out, bool ladder) {
+  std::vector<std::pair<PanelStudy, PanelPoint>> pts;
   if (ladder)
     for (double d : s.ladder.dx) {
       PanelStudy r = rung_study(s, d);
       const PanelPoint p = r.points.front();
-      out.emplace_back(std::move(r), p);
+      pts.emplace_back(std::move(r), p);
     }
   else
-    for (const auto& p : s.points) out.emplace_back(s, p);
-  return out;
+    for (const auto& p : s.points) pts.emplace_back(s, p);
+  std::vector<Folder> res;
+  for (auto& [st, p] : pts) {
+    const fs::path dir = st.run_dir(out, p);
+    const std::string hash = io::fnv1a_hex(run::resolved_text(run::load_case(st.case_file, st.overrides(p))));
+    res.push_back({st, p, dir, fs::path(s.dir) / "records" / dir.filename(), hash});
+  }
+  return res;
 }
 
 void copy_over(const fs::path& from, const fs::path& to) {
@@ -70,24 +85,23 @@ void copy_over(const fs::path& from, const fs::path& to) {
 
 int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) {
   int recorded = 0, refused = 0;
-  for (const auto& [st, p] : folders(s, ladder)) {
-    const fs::path dir = st.run_dir(out, p), rec = fs::path(s.dir) / "records" / dir.filename();
-    if (!fs::exists(dir)) continue;  // not run here: nothing to say
-    const std::string hash = io::fnv1a_hex(run::resolved_text(run::load_case(st.case_file, st.overrides(p))));
-    const std::string why = unusable(dir, hash);
+  for (const Folder& f : folders(s, out, ladder)) {
+    const fs::path &dir = f.dir, &rec = f.rec;
+    if (!fs::exists(dir / "run.json")) continue;  // not run here (at most a used.stamp): nothing to say
+    const std::string why = unusable(dir, f.hash);
     if (!why.empty()) {
       std::cout << "panel-study --record: " << dir.string() << " not recorded: " << why << "\n";
       ++refused;
       continue;
     }
     fs::create_directories(rec);
-    for (const char* f : kRecordFiles) copy_over(dir / f, rec / f);
+    for (const char* name : kRecordFiles) copy_over(dir / name, rec / name);
     if (validate::snapshot_files(dir.string()).empty()) {  // itself restored: its air_region.dat is the record's
       if (!fs::exists(dir / kAirRegionFile))
         throw InputError("panel-study --record: " + dir.string() + " has neither snapshots nor " + kAirRegionFile);
       copy_over(dir / kAirRegionFile, rec / kAirRegionFile);
     } else {
-      write_air_region(st, p, dir, rec / kAirRegionFile);
+      write_air_region(f.study, f.point, dir, rec / kAirRegionFile);
     }
     std::cout << "panel-study --record: " << dir.string() << " -> " << rec.string() << "\n";
     ++recorded;
@@ -98,28 +112,25 @@ int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) 
 
 int restore_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) {
   int restored = 0;
-  for (const auto& [st, p] : folders(s, ladder)) {
-    const fs::path dir = st.run_dir(out, p), rec = fs::path(s.dir) / "records" / dir.filename();
+  for (const Folder& f : folders(s, out, ladder)) {
+    const fs::path &dir = f.dir, &rec = f.rec;
     if (!fs::exists(rec / "run.json")) continue;
-    const std::string hash = io::fnv1a_hex(run::resolved_text(run::load_case(st.case_file, st.overrides(p))));
-    const std::string why = unusable(rec, hash);
+    const std::string why = unusable(rec, f.hash);
     if (!why.empty()) {
       std::cout << "panel-study --restore: the record " << rec.string() << " is not used: " << why << " (the run is made again)\n";
       continue;
     }
-    bool own = false;  // OUT holds a run of this folder (completed, interrupted
-                       // with a checkpoint, failed): left alone
+    bool own = false;  // OUT holds a run of this folder (completed, interrupted with a checkpoint, failed): left alone
     if (fs::exists(dir))
       for (const auto& e : fs::directory_iterator(dir)) own = own || e.path().filename() != "used.stamp";
     if (own) {
-      if (run::cached_run_status(dir.string(), hash) != "completed")
+      if (run::cached_run_status(dir.string(), f.hash) != "completed")
         std::cout << "panel-study --restore: the record " << rec.string() << " is not used: " << dir.string()
-                  << " holds a run of its own (remove that folder to use the "
-                     "record)\n";
+                  << " holds a run of its own (remove that folder to use the record)\n";
       continue;
     }
     fs::create_directories(dir);
-    for (const char* f : kRecordFiles) copy_over(rec / f, dir / f);
+    for (const char* name : kRecordFiles) copy_over(rec / name, dir / name);
     copy_over(rec / kAirRegionFile, dir / kAirRegionFile);
     std::ofstream(dir / kRestoredNote) << "restored from " << rec.string() << " by slamsph panel-study --restore (git " << kGitSha
                                        << "): a record of a completed run without its snapshots\n";

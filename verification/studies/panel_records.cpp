@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "core/error.hpp"
 #include "harness/checks.hpp"
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
     int n_cmd = 0;
     auto slamsph = [&](const std::string& a) {
       const fs::path logf = out / ("command" + std::to_string(++n_cmd) + ".log");
-      const std::string cmd = "env -u SLAMSPH_CHECK_DIR " + shell_quote(exe.string()) + " panel-study " + a + " > " + shell_quote(logf.string()) + " 2>&1";
+      const std::string cmd =
+          "env -u SLAMSPH_CHECK_DIR " + shell_quote(exe.string()) + " panel-study " + a + " > " + shell_quote(logf.string()) + " 2>&1";
       const int status = std::system(cmd.c_str());
       Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(logf)};
       std::cout << "panel_records: slamsph panel-study " << a << " -> exit " << r.code << "\n";
@@ -84,20 +86,21 @@ int main(int argc, char** argv) {
     r = slamsph(shell_quote(study.string()) + base + " --collect --out " + shell_quote(runs.string()));
     log.holds("the run collects (exit 0)", r.code == 0, "the study has no checks: only 'run completed' (" + std::to_string(r.code) + ")");
     const std::string events = data_lines(runs / "events.dat");
-    log.holds("the trapped air closes in the run", events.find(" nan nan\n") == std::string::npos && !events.empty(),
-              "events.dat's largest air area and pressure are measured (the "
-              "right dent reaches the water before the end): the "
-              "air series is compared below, so it must hold the values the "
-              "checks of the real study use (" +
+    // the last two fields of the point's row: the largest trapped-air area and pressure
+    std::istringstream row(events);
+    std::vector<std::string> field;
+    for (std::string w; row >> w;) field.push_back(w);
+    const bool closes = field.size() >= 2 && field[field.size() - 1] != "nan" && field[field.size() - 2] != "nan";
+    log.holds("the trapped air closes in the run", closes,
+              "events.dat's largest air area and pressure are measured (the right dent reaches the water before the end): the air series is compared "
+              "below, so it must hold the values the checks of the real study use (" +
                   events + ")");
 
     // 2. --record: the small files and the air series, no snapshot
     r = slamsph(shell_quote(study.string()) + base + " --record --out " + shell_quote(runs.string()));
     const fs::path rec = study / "records" / folder;
     log.holds("--record records the completed run", r.code == 0 && r.text.find("1 recorded, 0 not") != std::string::npos,
-              "one completed run of this configuration and solver code: "
-              "recorded, exit 0 (" +
-                  r.text + ")");
+              "one completed run of this configuration and solver code: recorded, exit 0 (" + r.text + ")");
     std::uintmax_t bytes = 0;
     bool no_snapshot = true, complete = true;
     for (const char* f : {"run.json", "config.resolved.toml", "points.csv", "bodies.csv", "probes.csv", "air_region.dat"})
@@ -107,13 +110,8 @@ int main(int argc, char** argv) {
         bytes += fs::file_size(e.path());
         no_snapshot = no_snapshot && e.path().extension() != ".h5";
       }
-    log.holds(
-        "the record holds run.json, the configuration, points, bodies, "
-        "probes and air_region.dat",
-        complete,
-        "what the collect reads of a run, the snapshots' air series in "
-        "place of the snapshots (" +
-            rec.string() + ")");
+    log.holds("the record holds run.json, the configuration, points, bodies, probes and air_region.dat", complete,
+              "what the collect reads of a run, the snapshots' air series in place of the snapshots (" + rec.string() + ")");
     log.holds("the record holds no snapshot", no_snapshot, "a record is small enough to commit: no particles_*.h5");
     log.at_most("record size [bytes]", static_cast<double>(bytes), bound.max, bound.why);
 
@@ -121,18 +119,15 @@ int main(int argc, char** argv) {
     r = slamsph(shell_quote(study.string()) + base + " --restore --out " + shell_quote(restored.string()));
     log.holds("--restore restores the record",
               r.code == 0 && r.text.find("1 restored") != std::string::npos && fs::exists(restored / folder / "restored.txt"),
-              "a record of this configuration and solver code, into a folder "
-              "without that run: copied, with restored.txt (" +
-                  r.text + ")");
+              "a record of this configuration and solver code, into a folder without that run: copied, with restored.txt (" + r.text + ")");
     r = slamsph(shell_quote(study.string()) + base + " --collect --out " + shell_quote(restored.string()));
     log.holds("the restored run collects (exit 0)", r.code == 0,
               "its run.json says completed with this configuration (" + std::to_string(r.code) + ")");
     for (const std::string f : {"peaks.dat", "events.dat", "bubble_U5.5_d4.dat", "series_U5.5_d4.dat"}) {
       const std::string a = data_lines(runs / f), b = data_lines(restored / f);
       log.holds("restored " + f + " = the run's", !a.empty() && a == b,
-                "the collect of a record measures what it measures of the run "
-                "with its snapshots (the air series written at 17 digits): "
-                "every data line the same (" +
+                "the collect of a record measures what it measures of the run with its snapshots (the air series written at 17 digits): every data "
+                "line the same (" +
                     std::to_string(a.size()) + " and " + std::to_string(b.size()) + " characters)");
     }
     // a second --restore: the folder now holds the run, nothing is copied and nothing is said against the record
@@ -149,59 +144,53 @@ int main(int argc, char** argv) {
       bool same = r.code == 0;
       for (const char* f : {"run.json", "config.resolved.toml", "points.csv", "bodies.csv", "probes.csv", "air_region.dat"})
         same = same && fs::exists(rec2 / f) && slurp(rec2 / f) == slurp(rec / f);
-      log.holds("a restored run records to the same record", same,
-                "a folder without snapshots keeps its air_region.dat: recording it again gives the record it came from, file for file (" +
-                    r.text + ")");
+      log.holds(
+          "a restored run records to the same record", same,
+          "a folder without snapshots keeps its air_region.dat: recording it again gives the record it came from, file for file (" + r.text + ")");
     }
 
     // 4. refusals: another solver hash, another configuration, a run of its own in OUT, an interrupted run
     if (!fs::exists(rec / "run.json")) {
       log.holds("the refusals can be tried", false, "they start from the record of step 2, which was not made");
     } else {
-      {
-        const fs::path s2 = study_copy("other_solver");
-        fs::create_directories(s2 / "records");
-        fs::copy(rec, s2 / "records" / folder);
-        replace_first(s2 / "records" / folder / "run.json", "\"solver_hash\": \"", "\"solver_hash\": \"other-");
-        r = slamsph(shell_quote(s2.string()) + base + " --restore --out " + shell_quote((s2 / "out").string()));
-        log.holds("a record of other solver code is not restored",
-                  r.code == 0 && r.text.find("other solver code") != std::string::npos && r.text.find("0 restored") != std::string::npos &&
-                      !fs::exists(s2 / "out" / folder),
-                  "its run.json names another solver hash: the numerics "
-                  "differ, the point must run again (" +
-                      r.text + ")");
-      }
-      {
-        const fs::path s3 = study_copy("other_config");
-        fs::create_directories(s3 / "records");
-        fs::copy(rec, s3 / "records" / folder);
-        replace_first(s3 / "study.toml", "after_contact_fall = 0.03", "after_contact_fall = 0.031");
-        r = slamsph(shell_quote(s3.string()) + base + " --restore --out " + shell_quote((s3 / "out").string()));
-        log.holds("a record of another configuration is not restored",
-                  r.code == 0 && r.text.find("another configuration") != std::string::npos && !fs::exists(s3 / "out" / folder),
-                  "the study file changed (a longer run): the record's "
-                  "configuration hash differs (" +
-                      r.text + ")");
-      }
-      {
-        const fs::path s4 = study_copy("own_run");
-        fs::create_directories(s4 / "records");
-        fs::copy(rec, s4 / "records" / folder);
-        fs::create_directories(s4 / "out" / folder);
-        fs::copy_file(rec / "run.json", s4 / "out" / folder / "run.json");
-        replace_first(s4 / "out" / folder / "run.json", "\"status\": \"completed\"", "\"status\": \"interrupted\"");
-        r = slamsph(shell_quote(s4.string()) + base + " --restore --out " + shell_quote((s4 / "out").string()));
-        log.holds("a folder holding an interrupted run is left alone",
-                  r.code == 0 && r.text.find("holds a run of its own") != std::string::npos && !fs::exists(s4 / "out" / folder / "restored.txt"),
-                  "a run being continued from its checkpoint is not "
-                  "overwritten by a record (" +
-                      r.text + ")");
-        fs::remove_all(s4 / "records");
-        r = slamsph(shell_quote(s4.string()) + base + " --record --out " + shell_quote((s4 / "out").string()));
-        log.holds("an interrupted run is not recorded",
-                  r.code == 1 && r.text.find("not recorded: not completed") != std::string::npos && !fs::exists(s4 / "records" / folder),
-                  "only a completed run is a record; exit 1 (" + std::to_string(r.code) + ": " + r.text + ")");
-      }
+      // a copy of the study holding the record of step 2
+      auto with_record = [&](const std::string& name) {
+        const fs::path d = study_copy(name);
+        fs::create_directories(d / "records");
+        fs::copy(rec, d / "records" / folder);
+        return d;
+      };
+      auto restore_into_out = [&](const fs::path& d) {
+        return slamsph(shell_quote(d.string()) + base + " --restore --out " + shell_quote((d / "out").string()));
+      };
+      const fs::path s2 = with_record("other_solver");
+      replace_first(s2 / "records" / folder / "run.json", "\"solver_hash\": \"", "\"solver_hash\": \"other-");
+      r = restore_into_out(s2);
+      log.holds("a record of other solver code is not restored",
+                r.code == 0 && r.text.find("other solver code") != std::string::npos && r.text.find("0 restored") != std::string::npos &&
+                    !fs::exists(s2 / "out" / folder),
+                "its run.json names another solver hash: the numerics differ, the point must run again (" + r.text + ")");
+
+      const fs::path s3 = with_record("other_config");
+      replace_first(s3 / "study.toml", "after_contact_fall = 0.03", "after_contact_fall = 0.031");
+      r = restore_into_out(s3);
+      log.holds("a record of another configuration is not restored",
+                r.code == 0 && r.text.find("another configuration") != std::string::npos && !fs::exists(s3 / "out" / folder),
+                "the study file changed (a longer run): the record's configuration hash differs (" + r.text + ")");
+
+      const fs::path s4 = with_record("own_run");
+      fs::create_directories(s4 / "out" / folder);
+      fs::copy_file(rec / "run.json", s4 / "out" / folder / "run.json");
+      replace_first(s4 / "out" / folder / "run.json", "\"status\": \"completed\"", "\"status\": \"interrupted\"");
+      r = restore_into_out(s4);
+      log.holds("a folder holding an interrupted run is left alone",
+                r.code == 0 && r.text.find("holds a run of its own") != std::string::npos && !fs::exists(s4 / "out" / folder / "restored.txt"),
+                "a run being continued from its checkpoint is not overwritten by a record (" + r.text + ")");
+      fs::remove_all(s4 / "records");
+      r = slamsph(shell_quote(s4.string()) + base + " --record --out " + shell_quote((s4 / "out").string()));
+      log.holds("an interrupted run is not recorded",
+                r.code == 1 && r.text.find("not recorded: not completed") != std::string::npos && !fs::exists(s4 / "records" / folder),
+                "only a completed run is a record; exit 1 (" + std::to_string(r.code) + ": " + r.text + ")");
     }
     std::cout << "panel_records: " << log.records().size() - log.failures() << " passed, " << log.failures() << " failed\n";
     return log.failures() > 0 ? 1 : 0;

@@ -84,7 +84,7 @@ void copy_over(const fs::path& from, const fs::path& to) {
 }  // namespace
 
 int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) {
-  int recorded = 0, refused = 0;
+  int recorded = 0, already = 0, refused = 0;
   for (const Folder& f : folders(s, out, ladder)) {
     const fs::path &dir = f.dir, &rec = f.rec;
     if (!fs::exists(dir / "run.json")) continue;  // not run here (at most a used.stamp): nothing to say
@@ -92,6 +92,13 @@ int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) 
     if (!why.empty()) {
       std::cout << "panel-study --record: " << dir.string() << " not recorded: " << why << "\n";
       ++refused;
+      continue;
+    }
+    // the same run (its run.json, with its wall time, byte for byte) recorded before: left as it is, so that a
+    // second --record does not rewrite a committed record (its air series' header names the recording build)
+    if (fs::exists(rec / "run.json") && run::read_text((rec / "run.json").string()) == run::read_text((dir / "run.json").string())) {
+      std::cout << "panel-study --record: " << dir.string() << " already recorded in " << rec.string() << "\n";
+      ++already;
       continue;
     }
     fs::create_directories(rec);
@@ -106,7 +113,7 @@ int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) 
     std::cout << "panel-study --record: " << dir.string() << " -> " << rec.string() << "\n";
     ++recorded;
   }
-  std::cout << "panel-study --record: " << recorded << " recorded, " << refused << " not" << std::endl;
+  std::cout << "panel-study --record: " << recorded << " recorded, " << already << " already recorded, " << refused << " not" << std::endl;
   return refused > 0 ? 1 : 0;
 }
 

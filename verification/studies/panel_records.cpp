@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
     // 2. --record: the small files and the air series, no snapshot
     r = slamsph(shell_quote(study.string()) + base + " --record --out " + shell_quote(runs.string()));
     const fs::path rec = study / "records" / folder;
-    log.holds("--record records the completed run", r.code == 0 && r.text.find("1 recorded, 0 not") != std::string::npos,
+    log.holds("--record records the completed run", r.code == 0 && r.text.find("1 recorded, 0 already recorded, 0 not") != std::string::npos,
               "one completed run of this configuration and solver code: recorded, exit 0 (" + r.text + ")");
     std::uintmax_t bytes = 0;
     bool no_snapshot = true, complete = true;
@@ -114,6 +114,16 @@ int main(int argc, char** argv) {
               "what the collect reads of a run, the snapshots' air series in place of the snapshots (" + rec.string() + ")");
     log.holds("the record holds no snapshot", no_snapshot, "a record is small enough to commit: no particles_*.h5");
     log.at_most("record size [bytes]", static_cast<double>(bytes), bound.max, bound.why);
+    // the same run recorded again: the record is left as it is (a committed record is not rewritten)
+    {
+      const bool had = fs::exists(rec / "air_region.dat");
+      const auto stamp = had ? fs::last_write_time(rec / "air_region.dat") : fs::file_time_type{};
+      r = slamsph(shell_quote(study.string()) + base + " --record --out " + shell_quote(runs.string()));
+      log.holds("--record again leaves the record of the same run untouched",
+                had && r.code == 0 && r.text.find("0 recorded, 1 already recorded, 0 not") != std::string::npos &&
+                    fs::last_write_time(rec / "air_region.dat") == stamp,
+                "the run's run.json equals the record's, byte for byte: already recorded, air_region.dat not rewritten (" + r.text + ")");
+    }
 
     // 3. --restore into a fresh folder, collect: the same measures as the run's own collect
     r = slamsph(shell_quote(study.string()) + base + " --restore --out " + shell_quote(restored.string()));

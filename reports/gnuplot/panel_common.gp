@@ -6,6 +6,10 @@ probes = system("awk '/^# t/ {for (i = 3; i <= NF; i++) {s = $i; sub(/^p_/, \"\"
 np = words(probes)
 set xlabel "t on the paper's clock [ms]"
 set ylabel "probe pressure [MPa]"
+# the time plots start 2 ms before the earliest first contact (a paper-tier run starts well before it: 104 mm of fall
+# for the LNG panel, 0.56 m for Mark-III); every time when no point has reached the water
+t_from = system("awk '!/^#/ && $4 != \"nan\" && (m == \"\" || $4 < m) {m = $4} END {if (m != \"\") printf \"%g\", m * 1e3 - 2}' ".dir."/events.dat")
+if (t_from ne "") { set xrange [real(t_from):*] }
 # (a collect measures only the points run with the current configuration: the base point's series may be missing)
 if (np > 0) {
   set output dir.'/probes_base.pdf'
@@ -24,6 +28,7 @@ set ylabel "mean air pressure between the dents [kPa]"
 plot for [k=1:words(pts)] dir.'/bubble_'.word(pts, k).'.dat' u ($1*1e3):($3/1e3) w lp ls k t word(pts, k) noenhanced
 # field pictures of the base point (particles coloured by pressure; dummies grey)
 unset title
+set xrange [*:*]
 # (points_base.csv comes with the base point's fields; a collect without the base point has neither)
 point_of(name, col) = real(system("f=".dir."/points_base.csv; [ -f $f ] && awk -F, '$1==\"".name."\" {print $".col."}' $f || echo 0"))
 lc_x = point_of("left_corner", 2)

@@ -5,7 +5,9 @@
 //! Writes OUT/ladder/ladder.dat, ladder.tex (the table), ladder_notes.tex (its marks), ladder_info.tex, peaks.dat,
 //! series_<rung>.dat and bubble_<rung>.dat. Checks: per measure, its two finest rungs within ladder.settled_rel of each other; the table also gives the observed order
 //! and GCI of the three finest rungs (generalised Richardson, harness::richardson), marked when they oscillate
-//! or diverge.
+//! or diverge. With ladder.start_tier, that tier's run of the point (the finest rung's spacing, its own start) is
+//! measured beside them (series_start_<tier>.dat, ladder_start.dat, a table row) and each measure's change with the
+//! start alone is checked against ladder.settled_rel.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -45,6 +47,25 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
         << "\n# per rung and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa],"
            " peak of the box average over " << s.noise_width << " s [Pa], time without data in the pulse window [s] (bridged linearly in"
            " the impulse, noise and box average when at most the box width long, else zero gauge)\n# rung probe peak t_peak impulse rise fwhm noise peak_box gap\n";
+  // ladder.start_tier: that tier's run of the point, at the finest rung's spacing and its own start
+  const bool by_start = !L.start_tier.empty();
+  PointResult rs_start;
+  double start_gap_other = kNaN;
+  if (by_start) {
+    const PanelStudy ts = read_panel_study(s.dir, L.start_tier);
+    const PanelPoint* tp = nullptr;
+    for (const auto& q : ts.points)
+      if (q.name == L.point) tp = &q;
+    // (read_panel_study checked that this tier runs the point at the finest rung's spacing)
+    start_gap_other = ts.start_gap;
+    const fs::path dir = ts.run_dir(out, *tp);
+    rs_start = measure_panel_point(ts, *tp, dir, ldir, "start_" + L.start_tier, peaks, false);
+    log.holds(L.start_tier + " tier (start " + harness::fmt(1e3 * ts.start_gap, 4) + " mm): run completed", rs_start.ok,
+              "the " + L.start_tier + " tier's run of " + L.point + " is compared with the finest rung (run.json in " + dir.string() + ": " +
+                  (rs_start.status.empty() ? std::string("none") : rs_start.status) + "; slamsph panel-study --tier " + L.start_tier +
+                  " --point " + L.point + ")");
+  }
+
   std::vector<double> dx;
   std::vector<PointResult> res;
   for (double d : L.dx) {
@@ -90,6 +111,23 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
                     " % (study.toml ladder.settled_rel): " + L.why);
   }
 
+  // the start alone: the same point, spacing and numerics from the ladder's start and the start tier's
+  std::vector<double> change_start(ms.size(), kNaN);
+  if (by_start)
+    for (std::size_t m = 0; m < ms.size(); ++m) {
+      if (ms[m].unit == "s") continue;
+      const double qo = ms[m].get(rs_start), qf = ms[m].get(res[n - 1]);
+      change_start[m] = std::fabs(qf - qo) / std::fabs(qo);
+      log.at_most(ms[m].label + ": |q(start " + harness::fmt(1e3 * L.start_gap, 4) + " mm) - q(start " + harness::fmt(1e3 * start_gap_other, 4) +
+                      " mm)| / q(start " + harness::fmt(1e3 * start_gap_other, 4) + " mm) at " + harness::fmt(1e3 * dx[n - 1], 3) + " mm",
+                  change_start[m], L.settled_rel,
+                  "the same point, spacing and numerics started " + harness::fmt(1e3 * L.start_gap, 4) + " and " + harness::fmt(1e3 * start_gap_other, 4) +
+                      " mm above the water (ladder.start_gap, tiers." + L.start_tier +
+                      ".start_gap), each at the speed of the gravity-only fall from the paper's start: a measure of the impact that moves "
+                      "with the start by more than a settled measure moves between the two finest rungs (ladder.settled_rel) is not "
+                      "determined by one run");
+    }
+
   std::ofstream dat(ldir / "ladder.dat");
   dat << "# slamsph panel-study " << base.id << " resolution ladder: point " << L.point << " at each spacing, start " << L.start_gap
       << " m above the water, git " << kGitSha << "\n# columns after the events (paper clock):";
@@ -101,6 +139,17 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
     dat << dx[k] << " " << res[k].t_contact << " " << res[k].t_left_corner;
     for (const auto& m : ms) dat << " " << m.get(res[k]);
     dat << "\n";
+  }
+  fs::remove(ldir / "ladder_start.dat");
+  if (by_start) {  // the start tier's row, in ladder.dat's columns
+    std::ofstream sd(ldir / "ladder_start.dat");
+    sd << "# slamsph panel-study " << base.id << " resolution ladder: point " << L.point << " at the finest rung's spacing from the " << L.start_tier
+       << " tier's start, " << start_gap_other << " m above the water (ladder.start_tier), git " << kGitSha
+       << "\n# columns as in ladder.dat; nan: not run\n# dx[m] t_contact[s] t_left_corner[s]";
+    for (const auto& m : ms) sd << " " << m.col << "[" << m.unit << "]";
+    sd << "\n" << dx[n - 1] << " " << rs_start.t_contact << " " << rs_start.t_left_corner;
+    for (const auto& m : ms) sd << " " << m.get(rs_start);
+    sd << "\n";
   }
   std::ofstream tex(ldir / "ladder.tex");
   tex << "\\begin{tabular}{r";
@@ -114,12 +163,21 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
     for (const auto& m : ms) tex << " & " << cell(m.scale * m.get(res[k]));
     tex << "\\\\\n";
   }
+  if (by_start) {
+    tex << harness::fmt(1e3 * dx[n - 1], 3) << ", start " << harness::fmt(1e3 * start_gap_other, 4) << "~mm";
+    for (const auto& m : ms) tex << " & " << cell(m.scale * m.get(rs_start));
+    tex << "\\\\\n";
+  }
   tex << "\\midrule change, finest two [\\%]";
   for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << cell(100 * change[m]);
   tex << "\\\\\nobserved order, finest three";
   for (const auto& r : rich) tex << " & " << (r.diverging ? std::string("div.$^\\ddagger$") : cell(r.order) + (r.oscillatory ? "$^\\dagger$" : ""));
   tex << "\\\\\nGCI$_{fine}$ [\\%]";
   for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << (ms[m].unit == "s" ? std::string("--") : cell(100 * rich[m].gci_fine));
+  if (by_start) {
+    tex << "\\\\\nchange with the start [\\%]";
+    for (std::size_t m = 0; m < ms.size(); ++m) tex << " & " << cell(100 * change_start[m]);
+  }
   tex << "\\\\\n\\bottomrule\\end{tabular}\n";
   std::ofstream notes(ldir / "ladder_notes.tex");
   notes << "$^\\dagger$ the changes between the three finest rungs alternate in sign "
@@ -135,7 +193,12 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   info << "Point \\texttt{" << harness::latex_escape(L.point) << "} at $\\Delta x$ =";
   for (std::size_t k = 0; k < n; ++k) info << (k ? ", " : " ") << harness::fmt(1e3 * dx[k], 3);
   info << "~mm, each started with the panel's pivot " << 1e3 * L.start_gap << "~mm above the water (times on the paper's clock). "
-       << harness::latex_escape(L.why) << "\n";
+       << harness::latex_escape(L.why);
+  if (by_start)
+    info << " The row `" << harness::fmt(1e3 * dx[n - 1], 3) << ", start " << harness::fmt(1e3 * start_gap_other, 4) << "~mm' is the "
+         << harness::latex_escape(L.start_tier) << " tier's run of the point at the finest rung's spacing (ladder.start\\_tier): the same numerics and "
+            "lattice, the start alone differs; its change against the finest rung is checked as the rungs' are.";
+  info << "\n";
   std::size_t n_ok = 0;
   for (const auto& r : res) n_ok += r.ok ? 1 : 0;
   std::cout << "panel-study " << base.id << " ladder: " << n_ok << " of " << res.size()

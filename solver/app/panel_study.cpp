@@ -118,7 +118,24 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
     L.start_gap = r.real("start_gap", std::nullopt, 0.0, 10.0, true);
     L.settled_rel = r.real("settled_rel", std::nullopt, 0.0, 1.0, true);
     L.why = r.string("why", std::nullopt);
+    L.start_tier = r.string("start_tier", std::string());
     r.finish();
+    if (!L.start_tier.empty() && !s.toml["tiers"][L.start_tier].is_table()) {
+      std::string names;
+      for (const auto& [k, v] : *s.toml["tiers"].as_table()) names += (names.empty() ? "" : ", ") + std::string(k.str());
+      throw InputError("study.toml: ladder.start_tier = \"" + L.start_tier + "\" is not a tier of the study (one of: " + names + ")");
+    }
+    if (!L.start_tier.empty()) {  // that tier must run the point at the finest rung's spacing: the start alone differs
+      PanelStudy t = s;
+      t.tier_set = io::TableReader(*s.toml["tiers"][L.start_tier].as_table(), "tiers." + L.start_tier).strings("set", {}, {});
+      const PanelPoint* lp = nullptr;
+      for (const auto& q : s.points)
+        if (q.name == L.point) lp = &q;
+      const double tdx = run::load_case(s.case_file, t.overrides(*lp)).run.dx;
+      if (std::fabs(tdx - L.dx.back()) > 1e-9 * L.dx.back())
+        throw InputError("study.toml: ladder.start_tier = \"" + L.start_tier + "\" runs " + L.point + " at dx = " + harness::fmt(tdx, 6) +
+                         " m, not at the finest rung's " + harness::fmt(L.dx.back(), 6) + " m (ladder.dx): the comparison is of the start alone");
+    }
     bool found = false;
     for (const auto& q : s.points) found = found || q.name == L.point;
     if (!found) throw InputError("study.toml: ladder.point = \"" + L.point + "\" is not a [[point]] name");

@@ -36,6 +36,9 @@ struct PanelLadder {
   std::vector<double> dx;  //!< spacings [m], coarse to fine
   double start_gap = 0;    //!< every rung's start [m]
   double settled_rel = 0;  //!< a measure has settled when its two finest rungs differ by at most this fraction
+  //! The tier whose run of `point` is measured beside the finest rung (the same spacing, that tier's start): what
+  //! the start alone changes; "" for none (study.toml ladder.start_tier).
+  std::string start_tier;
 };
 
 struct PanelStudy {

@@ -120,12 +120,21 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
     L.why = r.string("why", std::nullopt);
     L.start_tier = r.string("start_tier", std::string());
     r.finish();
+    bool found = false;
+    for (const auto& q : s.points) found = found || q.name == L.point;
+    if (!found) throw InputError("study.toml: ladder.point = \"" + L.point + "\" is not a [[point]] name");
+    if (L.dx.size() < 2) throw InputError("study.toml: ladder.dx needs at least two spacings (coarse to fine), got " + std::to_string(L.dx.size()));
+    for (std::size_t k = 1; k < L.dx.size(); ++k)
+      if (!(L.dx[k] < L.dx[k - 1]))
+        throw InputError("study.toml: ladder.dx must decrease (coarse to fine): " + num(L.dx[k]) + " m after " + num(L.dx[k - 1]) + " m");
+    if (L.start_gap > s.start_height)
+      throw InputError("study.toml: ladder.start_gap = " + num(L.start_gap) + " m is above study.start_height = " + num(s.start_height) + " m");
     if (!L.start_tier.empty() && !s.toml["tiers"][L.start_tier].is_table()) {
       std::string names;
       for (const auto& [k, v] : *s.toml["tiers"].as_table()) names += (names.empty() ? "" : ", ") + std::string(k.str());
       throw InputError("study.toml: ladder.start_tier = \"" + L.start_tier + "\" is not a tier of the study (one of: " + names + ")");
     }
-    if (!L.start_tier.empty()) {  // that tier must run the point at the finest rung's spacing: the start alone differs
+    if (!L.start_tier.empty()) {  // (after the checks above: L.point is a point, L.dx not empty) that tier must run the point at the finest rung's spacing: the start alone differs
       PanelStudy t = s;
       t.tier_set = io::TableReader(*s.toml["tiers"][L.start_tier].as_table(), "tiers." + L.start_tier).strings("set", {}, {});
       const PanelPoint* lp = nullptr;
@@ -136,15 +145,6 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
         throw InputError("study.toml: ladder.start_tier = \"" + L.start_tier + "\" runs " + L.point + " at dx = " + harness::fmt(tdx, 6) +
                          " m, not at the finest rung's " + harness::fmt(L.dx.back(), 6) + " m (ladder.dx): the comparison is of the start alone");
     }
-    bool found = false;
-    for (const auto& q : s.points) found = found || q.name == L.point;
-    if (!found) throw InputError("study.toml: ladder.point = \"" + L.point + "\" is not a [[point]] name");
-    if (L.dx.size() < 2) throw InputError("study.toml: ladder.dx needs at least two spacings (coarse to fine), got " + std::to_string(L.dx.size()));
-    for (std::size_t k = 1; k < L.dx.size(); ++k)
-      if (!(L.dx[k] < L.dx[k - 1]))
-        throw InputError("study.toml: ladder.dx must decrease (coarse to fine): " + num(L.dx[k]) + " m after " + num(L.dx[k - 1]) + " m");
-    if (L.start_gap > s.start_height)
-      throw InputError("study.toml: ladder.start_gap = " + num(L.start_gap) + " m is above study.start_height = " + num(s.start_height) + " m");
     s.has_ladder = true;
   }
   top.table("checks", false);  // read by the collect step

@@ -29,23 +29,19 @@ plot for [k=1:words(pts)] dir.'/bubble_'.word(pts, k).'.dat' u ($1*1e3):($3/1e3)
 # field pictures of the base point (particles coloured by pressure; dummies grey)
 unset title
 set xrange [*:*]
-# (points_base.csv comes with the base point's fields; a collect without the base point has neither)
-point_of(name, col) = real(system("f=".dir."/points_base.csv; [ -f $f ] && awk -F, '$1==\"".name."\" {print $".col."}' $f || echo 0"))
-lc_x = point_of("left_corner", 2)
-rc_x = point_of("right_corner", 2)
-pv_y = point_of("pivot", 3)
 set terminal pdfcairo enhanced color font "Helvetica,9" size 6.5in,2.6in linewidth 1.5
 set palette defined (0 "#313695", 0.25 "#74add1", 0.5 "#ffffbf", 0.75 "#f46d43", 1 "#a50026")
 set size ratio -1
 set xlabel "x [m]"
 set ylabel "y [m]"
 set cblabel "p [MPa]"
-set xrange [lc_x - 0.08 : rc_x + 0.08]
-set yrange [pv_y - 0.15 : pv_y + 0.12]
+# the window the collect wrote (header line 2: "# window [m]: x X0 X1 y Y0 Y1", slamsph panel_fields.cpp)
 do for [k=0:9] {
   f = dir.'/field_'.k.'.dat'
   if (system("[ -f ".f." ] && echo 1 || echo 0") eq "1") {
     tt = system("awk 'NR==1 {for (i = 1; i <= NF; i++) if ($i == \"t_paper\") print $(i+2)}' ".f)
+    win = system("awk 'NR==2 && $2 == \"window\" {print $5, $6, $8, $9}' ".f)
+    if (words(win) == 4) { set xrange [real(word(win, 1)) : real(word(win, 2))]; set yrange [real(word(win, 3)) : real(word(win, 4))] } else { set autoscale xy }
     set output dir.'/field_'.k.'.pdf'
     set title base." at t = ".tt." s (paper clock)" noenhanced
     plot f u ($4 == 2 ? $1 : NaN):2 w p pt 5 ps 0.25 lc rgb "#999999" notitle, \

@@ -143,7 +143,7 @@ void write_air_region(const PanelStudy& s, const PanelPoint& p, const fs::path& 
 
 //! Measures the run folder `dir` of point p of study s (its tier's overrides): events, probe pulses, the trapped
 //! air; writes series_<tag>.dat and bubble_<tag>.dat into out_dir, a row per probe into `peaks`, and (fields) the
-//! field pictures and points_base.csv. r.ok is false (nothing measured) unless the run completed with the current
+//! field pictures. r.ok is false (nothing measured) unless the run completed with the current
 //! configuration.
 PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& out_dir,
                                 const std::string& tag, std::ostream& peaks, bool fields) {
@@ -214,25 +214,12 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
         if (std::isnan(r.p_bubble_max) || a.p_mean > r.p_bubble_max) r.p_bubble_max = a.p_mean;
       }
     }
-    // field pictures of the base point at the paper's instants (nearest snapshot); its named points
-    // beside them (points_base.csv: the figures' script need not know the run folder of the tier)
+    // field pictures of the base point at the paper's instants (nearest snapshot, or a record's own)
     if (fields) {
       std::error_code ec;
-      fs::copy_file(dir / "points.csv", out_dir / "points_base.csv", fs::copy_options::overwrite_existing, ec);
-      if (ec) throw InputError("panel-study --collect: cannot copy " + (dir / "points.csv").string() + ": " + ec.message());
-      const auto files = validate::snapshot_files(dir.string());
-      for (std::size_t k = 0; k < s.field_times.size() && !files.empty(); ++k) {
-        std::size_t best = 0;
-        for (std::size_t i = 0; i < files.size(); ++i)
-          if (std::fabs(files[i].first + t_skip - s.field_times[k]) < std::fabs(files[best].first + t_skip - s.field_times[k])) best = i;
-        const validate::Snapshot snap = validate::read_snapshot(files[best].second, files[best].first);
-        std::ofstream fo(out_dir / ("field_" + std::to_string(k) + ".dat"));
-        fo << "# panel-study " << spec.id << " point " << p.name << ": particles at t_paper = " << files[best].first + t_skip
-           << " s (asked " << s.field_times[k] << " s), git " << kGitSha << "\n# x[m] y[m] p[Pa] phase(0 water, 1 air, 2 dummy)\n";
-        for (std::size_t i = 0; i < snap.phase.size(); ++i)
-          fo << snap.x[3 * i] << " " << snap.x[3 * i + 1] << " " << snap.p[i] << " " << snap.phase[i] << "\n";
-        for (std::size_t i = 0; i < snap.wall_x.size() / 3; ++i) fo << snap.wall_x[3 * i] << " " << snap.wall_x[3 * i + 1] << " nan 2\n";
-      }
+      for (std::size_t k = 0; k < s.field_times.size(); ++k)  // none stale from an earlier collect
+        for (const char* ext : {".dat", ".pdf"}) fs::remove(out_dir / ("field_" + std::to_string(k) + ext), ec);
+      write_panel_fields(s, p, dir, out_dir);
     }
   }
   return r;

@@ -3,12 +3,13 @@
 //! long runs. A paper-tier point or a fine ladder rung takes hours on two cores; its run folder (gigabytes of
 //! snapshots) lives in the build tree, which a fresh clone does not have. --record keeps what the collect measures of a
 //! completed run (run.json, config.resolved.toml, points.csv, bodies.csv, probes.csv, and the trapped-air series
-//! air_region.dat computed from the snapshots) in DIR/records/<run folder>/, small enough to commit; --restore copies a
+//! air_region.dat computed from the snapshots; for the base point also its field pictures field_<k>.dat, the particles
+//! near the panel at the paper's instants, panel_fields.cpp) in DIR/records/<run folder>/, small enough to commit; --restore copies a
 //! record back into OUT where OUT has no run of that folder, so that `make validate` on a fresh clone collects it as
 //! the run it is. A record is made and restored only for the configuration it was run with (run.json's configuration
 //! hash) and the solver code of this build (its solver hash: the SHA-1 of solver/ outside solver/app/ and
 //! solver/harness/, uncommitted changes included): a record of other numerics is refused by name, and that point runs
-//! again. The field pictures need the snapshots: a restored base point has none (the report says so).
+//! again.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -96,8 +97,12 @@ int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) 
     }
     // the same run (its run.json, with its wall time, byte for byte) recorded before: left as it is, so that a
     // second --record does not rewrite a committed record (its air series' header names the recording build)
+    const bool pictures = !ladder && f.point.name == s.base_point;  // the collect draws the base point's fields only
     if (fs::exists(rec / "run.json") && run::read_text((rec / "run.json").string()) == run::read_text((dir / "run.json").string())) {
-      std::cout << "panel-study --record: " << dir.string() << " already recorded in " << rec.string() << "\n";
+      std::cout << "panel-study --record: " << dir.string() << " already recorded in " << rec.string();
+      if (pictures && !fs::exists(rec / "field_0.dat"))  // a record made before records kept the field pictures
+        std::cout << " (its field pictures added: " << write_panel_fields(f.study, f.point, dir, rec) << " files)";
+      std::cout << "\n";
       ++already;
       continue;
     }
@@ -110,6 +115,7 @@ int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) 
     } else {
       write_air_region(f.study, f.point, dir, rec / kAirRegionFile);
     }
+    if (pictures) write_panel_fields(f.study, f.point, dir, rec);
     std::cout << "panel-study --record: " << dir.string() << " -> " << rec.string() << "\n";
     ++recorded;
   }
@@ -139,6 +145,8 @@ int restore_panel_runs(const PanelStudy& s, const std::string& out, bool ladder)
     fs::create_directories(dir);
     for (const char* name : kRecordFiles) copy_over(rec / name, dir / name);
     copy_over(rec / kAirRegionFile, dir / kAirRegionFile);
+    for (std::size_t k = 0; k < s.field_times.size(); ++k)  // the base point's field pictures, when the record kept them
+      if (const fs::path pic = rec / ("field_" + std::to_string(k) + ".dat"); fs::exists(pic)) copy_over(pic, dir / pic.filename());
     std::ofstream(dir / kRestoredNote) << "restored from " << rec.string() << " by slamsph panel-study --restore (git " << kGitSha
                                        << "): a record of a completed run without its snapshots\n";
     std::cout << "panel-study --restore: " << rec.string() << " -> " << dir.string() << "\n";

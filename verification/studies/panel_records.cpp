@@ -1,7 +1,7 @@
 //! \file panel_records.cpp
 //! \brief Verification study panel_records (issue 6): a panel-study run kept as a record
 //! (`panel-study --record`, no snapshots) and restored into a fresh output folder (`--restore`) must collect to the
-//! same measures as the run itself; a record of other solver code or of another configuration is not restored, a folder
+//! same measures and field pictures as the run itself; a record of other solver code or of another configuration is not restored, a folder
 //! holding a run of its own is left alone, and an interrupted run is not recorded. Runs the real slamsph on a copy of
 //! verification/panel_records (the LNG panel at 16 mm, one point) inside the output folder, so that nothing is written
 //! into the source tree.
@@ -112,6 +112,11 @@ int main(int argc, char** argv) {
       }
     log.holds("the record holds run.json, the configuration, points, bodies, probes and air_region.dat", complete,
               "what the collect reads of a run, the snapshots' air series in place of the snapshots (" + rec.string() + ")");
+    int pictures = 0;
+    for (const char* f : {"field_0.dat", "field_1.dat"}) pictures += fs::exists(rec / f) && !data_lines(rec / f).empty() ? 1 : 0;
+    log.holds("the record holds the base point's 2 field pictures", pictures == 2,
+              "the study's field_times name 2 instants and this point is its base point: field_0.dat, field_1.dat, the particles near the "
+              "panel, so that a restored run still draws them (" + std::to_string(pictures) + " found)");
     log.holds("the record holds no snapshot", no_snapshot, "a record is small enough to commit: no particles_*.h5");
     log.at_most("record size [bytes]", static_cast<double>(bytes), bound.max, bound.why);
     // the same run recorded again: the record is left as it is (a committed record is not rewritten)
@@ -133,10 +138,10 @@ int main(int argc, char** argv) {
     r = slamsph(shell_quote(study.string()) + base + " --collect --out " + shell_quote(restored.string()));
     log.holds("the restored run collects (exit 0)", r.code == 0,
               "its run.json says completed with this configuration (" + std::to_string(r.code) + ")");
-    for (const std::string f : {"peaks.dat", "events.dat", "bubble_U5.5_d4.dat", "series_U5.5_d4.dat"}) {
+    for (const std::string f : {"peaks.dat", "events.dat", "bubble_U5.5_d4.dat", "series_U5.5_d4.dat", "field_0.dat", "field_1.dat"}) {
       const std::string a = data_lines(runs / f), b = data_lines(restored / f);
       log.holds("restored " + f + " = the run's", !a.empty() && a == b,
-                "the collect of a record measures what it measures of the run with its snapshots (the air series written at 17 digits): every data "
+                "the collect of a record measures what it measures of the run with its snapshots (the air series written at 17 digits; the field pictures copied from the record): every data "
                 "line the same (" +
                     std::to_string(a.size()) + " and " + std::to_string(b.size()) + " characters)");
     }
@@ -152,11 +157,12 @@ int main(int argc, char** argv) {
       r = slamsph(shell_quote(s5.string()) + base + " --record --out " + shell_quote(restored.string()));
       const fs::path rec2 = s5 / "records" / folder;
       bool same = r.code == 0;
-      for (const char* f : {"run.json", "config.resolved.toml", "points.csv", "bodies.csv", "probes.csv", "air_region.dat"})
+      for (const char* f : {"run.json", "config.resolved.toml", "points.csv", "bodies.csv", "probes.csv", "air_region.dat", "field_0.dat", "field_1.dat"})
         same = same && fs::exists(rec2 / f) && slurp(rec2 / f) == slurp(rec / f);
       log.holds(
           "a restored run records to the same record", same,
-          "a folder without snapshots keeps its air_region.dat: recording it again gives the record it came from, file for file (" + r.text + ")");
+          "a folder without snapshots keeps its air_region.dat and field pictures: recording it again gives the record it came from, file for "
+          "file (" + r.text + ")");
     }
 
     // 4. refusals: another solver hash, another configuration, a run of its own in OUT, an interrupted run

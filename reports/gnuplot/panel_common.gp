@@ -27,6 +27,7 @@ set output dir.'/bubble_pressure.pdf'
 set ylabel "mean air pressure between the dents [kPa]"
 plot for [k=1:words(pts)] dir.'/bubble_'.word(pts, k).'.dat' u ($1*1e3):($3/1e3) w lp ls k t word(pts, k) noenhanced
 # field pictures of the base point (particles coloured by pressure; dummies grey)
+unset key
 unset title
 set xrange [*:*]
 set terminal pdfcairo enhanced color font "Helvetica,9" size 6.5in,2.6in linewidth 1.5

@@ -218,7 +218,7 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
     if (fields) {
       std::error_code ec;
       for (std::size_t k = 0; k < s.field_times.size(); ++k)  // none stale from an earlier collect
-        for (const char* ext : {".dat", ".pdf"}) fs::remove(out_dir / ("field_" + std::to_string(k) + ext), ec);
+        for (const char* ext : {".dat", ".pdf"}) fs::remove((out_dir / panel_field_file(k)).replace_extension(ext), ec);
       write_panel_fields(s, p, dir, out_dir);
     }
   }

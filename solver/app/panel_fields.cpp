@@ -26,21 +26,19 @@ namespace fs = std::filesystem;
 //! level to kAbove over it (the panel is at the water at every paper instant; the paper tier starts it 104 mm up).
 constexpr double kSide = 0.08, kBelow = 0.13, kAbove = 0.14;
 
-std::string field_file(std::size_t k) { return "field_" + std::to_string(k) + ".dat"; }
-
 }  // namespace
+
+std::string panel_field_file(std::size_t k) { return "field_" + std::to_string(k) + ".dat"; }
 
 int write_panel_fields(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& out_dir) {
   const auto files = validate::snapshot_files(dir.string());
-  if (files.empty()) {  // a restored record: its own field files, if it kept them
+  if (files.empty()) {  // a record, or a run restored from one: its own field files, if it kept them
     int n = 0;
     for (std::size_t k = 0; k < s.field_times.size(); ++k) {
-      if (!fs::exists(dir / field_file(k))) continue;
-      if (fs::absolute(dir / field_file(k)) != fs::absolute(out_dir / field_file(k))) {
-        std::error_code ec;
-        fs::copy_file(dir / field_file(k), out_dir / field_file(k), fs::copy_options::overwrite_existing, ec);
-        if (ec) throw InputError("panel-study: cannot copy " + (dir / field_file(k)).string() + ": " + ec.message());
-      }
+      if (!fs::exists(dir / panel_field_file(k))) continue;
+      std::error_code ec;
+      fs::copy_file(dir / panel_field_file(k), out_dir / panel_field_file(k), fs::copy_options::overwrite_existing, ec);
+      if (ec) throw InputError("panel-study: cannot copy " + (dir / panel_field_file(k)).string() + ": " + ec.message());
       ++n;
     }
     return n;
@@ -58,7 +56,7 @@ int write_panel_fields(const PanelStudy& s, const PanelPoint& p, const fs::path&
     for (std::size_t i = 0; i < files.size(); ++i)
       if (std::fabs(files[i].first + t_skip - s.field_times[k]) < std::fabs(files[best].first + t_skip - s.field_times[k])) best = i;
     const validate::Snapshot snap = validate::read_snapshot(files[best].second, files[best].first);
-    const fs::path file = out_dir / field_file(k);
+    const fs::path file = out_dir / panel_field_file(k);
     std::ofstream fo(file);
     fo << "# panel-study " << id << " point " << p.name << " (" << dir.filename().string() << "): particles at t_paper = "
        << files[best].first + t_skip << " s (asked " << s.field_times[k] << " s), git " << kGitSha << "\n# window [m]: x "

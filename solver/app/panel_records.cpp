@@ -100,7 +100,7 @@ int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) 
     const bool pictures = !ladder && f.point.name == s.base_point;  // the collect draws the base point's fields only
     if (fs::exists(rec / "run.json") && run::read_text((rec / "run.json").string()) == run::read_text((dir / "run.json").string())) {
       std::cout << "panel-study --record: " << dir.string() << " already recorded in " << rec.string();
-      if (pictures && !fs::exists(rec / "field_0.dat"))  // a record made before records kept the field pictures
+      if (pictures && !fs::exists(rec / panel_field_file(0)))  // a record made before records kept the field pictures
         std::cout << " (its field pictures added: " << write_panel_fields(f.study, f.point, dir, rec) << " files)";
       std::cout << "\n";
       ++already;
@@ -145,8 +145,7 @@ int restore_panel_runs(const PanelStudy& s, const std::string& out, bool ladder)
     fs::create_directories(dir);
     for (const char* name : kRecordFiles) copy_over(rec / name, dir / name);
     copy_over(rec / kAirRegionFile, dir / kAirRegionFile);
-    for (std::size_t k = 0; k < s.field_times.size(); ++k)  // the base point's field pictures, when the record kept them
-      if (const fs::path pic = rec / ("field_" + std::to_string(k) + ".dat"); fs::exists(pic)) copy_over(pic, dir / pic.filename());
+    write_panel_fields(f.study, f.point, rec, dir);  // the base point's field pictures, when the record kept them
     std::ofstream(dir / kRestoredNote) << "restored from " << rec.string() << " by slamsph panel-study --restore (git " << kGitSha
                                        << "): a record of a completed run without its snapshots\n";
     std::cout << "panel-study --restore: " << rec.string() << " -> " << dir.string() << "\n";

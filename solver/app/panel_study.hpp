@@ -101,9 +101,11 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out);
 std::string gap_note(const std::vector<std::string>& gaps);
 //! Writes the AirSample rows of point p's run folder `dir` (from its snapshots) into `file`, self-described, at full precision.
 void write_air_region(const PanelStudy& s, const PanelPoint& p, const std::filesystem::path& dir, const std::filesystem::path& file);
+//! The file name of the k-th field picture's data (k: index of study.toml field_times): field_<k>.dat.
+std::string panel_field_file(std::size_t k);
 //! Writes field_<k>.dat into out_dir for each of s.field_times: the particles and dummies inside the picture's window
 //! (in its header) of the snapshot of run folder `dir` nearest that paper instant; where `dir` has no snapshots (a
-//! restored record), copies the ones it kept. The number of files written or copied.
+//! record or a run restored from one), copies the ones it kept. The number of files written or copied.
 int write_panel_fields(const PanelStudy& s, const PanelPoint& p, const std::filesystem::path& dir, const std::filesystem::path& out_dir);
 //! `panel-study --record`: copies every completed run of the current configuration and solver code (the tier's points, or
 //! with `ladder` the rungs) from OUT into DIR/records/<folder>/ without its snapshots (run.json, the resolved

@@ -12,6 +12,8 @@ set style line 3 lc rgb "#2ca02c" lw 1.5 pt 9 ps 0.5
 set style line 4 lc rgb "#9467bd" lw 1.5 pt 11 ps 0.5
 set style line 5 lc rgb "#ff7f0e" lw 1.5 pt 13 ps 0.5
 set style line 6 lc rgb "#8c564b" lw 1.5 pt 3 ps 0.5
+set style line 7 lc rgb "#e377c2" lw 1.5 pt 1 ps 0.5
+set style line 8 lc rgb "#17becf" lw 1.5 pt 2 ps 0.5
 set style line 9 lc rgb "black" lw 1 dt 2
 set datafile commentschars "#"
 # stamp: git sha in the lower-right corner of every figure

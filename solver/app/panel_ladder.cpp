@@ -28,13 +28,24 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kNaN = PointResult::kNaN;
 
-struct Measure {
-  std::string col, label, tex, unit;  // col: the column name in ladder.dat
-  double scale;  // value * scale in the table
-  std::function<double(const PointResult&)> get;
-};
-
 }  // namespace
+
+std::vector<PanelMeasure> panel_measures(const PanelStudy& s) {
+  const std::string first = s.probes.front();
+  std::vector<PanelMeasure> ms;
+  for (const auto& n : s.probes)
+    ms.push_back({n + "_peak", n + " peak", n + " [MPa]", "Pa", 1e-6, [n](const PointResult& r) { return r.ok ? r.pulse.at(n).peak : kNaN; }});
+  ms.push_back({first + "_box", first + " peak of the " + harness::fmt(1e3 * s.noise_width, 2) + " ms box average", first + " box [MPa]", "Pa", 1e-6,
+                [first](const PointResult& r) { return r.ok ? r.peak_box.at(first) : kNaN; }});
+  // the impulse from 1 ms before contact to the end of the run (the pulse window of the collect): the load a stiff
+  // structure feels from a spike much shorter than its natural period, and less bound to the spacing than the peak
+  ms.push_back({first + "_impulse", first + " impulse from " + harness::fmt(1e3 * PointResult::kPulseLead, 3) + " ms before contact to the end", first + " impulse [Pa\\,s]", "Pa*s", 1.0,
+                [first](const PointResult& r) { return r.ok ? r.pulse.at(first).impulse : kNaN; }});
+  ms.push_back({"air_area", "largest trapped air area", "air area [cm$^2$]", "m^2", 1e4, [](const PointResult& r) { return r.ok ? r.V_max : kNaN; }});
+  ms.push_back({"air_p", "largest mean trapped-air pressure", "air $p$ [kPa]", "Pa", 1e-3, [](const PointResult& r) { return r.ok ? r.p_bubble_max : kNaN; }});
+  ms.push_back({"t_" + first + "_peak", "time of the " + first + " peak", first + " at [ms]", "s", 1e3, [first](const PointResult& r) { return r.ok ? r.pulse.at(first).x_peak : kNaN; }});
+  return ms;
+}
 
 int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   const PanelLadder& L = s.ladder;
@@ -80,19 +91,7 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
     res.push_back(r);
   }
 
-  const std::string first = s.probes.front();
-  std::vector<Measure> ms;
-  for (const auto& n : s.probes)
-    ms.push_back({n + "_peak", n + " peak", n + " [MPa]", "Pa", 1e-6, [n](const PointResult& r) { return r.ok ? r.pulse.at(n).peak : kNaN; }});
-  ms.push_back({first + "_box", first + " peak of the " + harness::fmt(1e3 * s.noise_width, 2) + " ms box average", first + " box [MPa]", "Pa", 1e-6,
-                [first](const PointResult& r) { return r.ok ? r.peak_box.at(first) : kNaN; }});
-  // the impulse from 1 ms before contact to the end of the run (the pulse window of the collect): the load a stiff
-  // structure feels from a spike much shorter than its natural period, and less bound to the spacing than the peak
-  ms.push_back({first + "_impulse", first + " impulse from " + harness::fmt(1e3 * PointResult::kPulseLead, 3) + " ms before contact to the end", first + " impulse [Pa\\,s]", "Pa*s", 1.0,
-                [first](const PointResult& r) { return r.ok ? r.pulse.at(first).impulse : kNaN; }});
-  ms.push_back({"air_area", "largest trapped air area", "air area [cm$^2$]", "m^2", 1e4, [](const PointResult& r) { return r.ok ? r.V_max : kNaN; }});
-  ms.push_back({"air_p", "largest mean trapped-air pressure", "air $p$ [kPa]", "Pa", 1e-3, [](const PointResult& r) { return r.ok ? r.p_bubble_max : kNaN; }});
-  ms.push_back({"t_" + first + "_peak", "time of the " + first + " peak", first + " at [ms]", "s", 1e3, [first](const PointResult& r) { return r.ok ? r.pulse.at(first).x_peak : kNaN; }});
+  const std::vector<PanelMeasure> ms = panel_measures(s);
 
   const std::size_t n = dx.size();
   std::vector<double> change(ms.size(), kNaN);

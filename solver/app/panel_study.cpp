@@ -147,6 +147,7 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
     }
     s.has_ladder = true;
   }
+  if (const toml::table* ct = top.table("choices", false)) read_panel_choices(*ct, s);
   top.table("checks", false);  // read by the collect step
   top.finish();
   return s;
@@ -212,7 +213,7 @@ void run_panel_point(const PanelStudy& s, const PanelPoint& p, const std::string
 }
 
 int run_panel_study(const Args& args) {
-  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point", "--rung"}, {"--list", "--collect", "--ladder", "--setup-only", "--record", "--restore"});
+  const StudyCli cli = parse_study_cli(args, "panel-study", {"--point", "--rung", "--choice"}, {"--list", "--collect", "--ladder", "--choices", "--setup-only", "--record", "--restore"});
   if (cli.help) {
     std::cout << "usage: slamsph panel-study DIR --tier default|paper --out OUT [--list | --point NAME | --collect] [--threads N] [--wall-time S]\n"
                  "  --list     print the study points, one per line\n"
@@ -223,6 +224,11 @@ int run_panel_study(const Args& args) {
                  "             ladder.start_gap; --tier is not used): run the rungs not run yet, then collect them into OUT/ladder;\n"
                  "             with --collect only collect\n"
                  "  --rung DX  run the ladder's rung at spacing DX [m] only (one of ladder.dx; OUT/<point>_dx<mm>mm)\n"
+                 "  --choices  the sensitivity to the open choices of study.toml [choices] instead (its point at choices.tier,\n"
+                 "             as the case file has it and with each variant's settings): run what has not run, then\n"
+                 "             collect into OUT/choices; with --collect only collect; with --list the variants' names\n"
+                 "             (none when --tier is not choices.tier)\n"
+                 "  --choice V run variant V only (OUT/<point>_<choices.tier>_<V>)\n"
                  "  --record   copy every completed run of this tier (with --ladder: every rung) made with the current\n"
                  "             configuration and solver code from OUT into DIR/records/<folder>/, without its snapshots\n"
                  "  --restore  copy every record of DIR/records with the current configuration and solver code into OUT,\n"
@@ -237,7 +243,12 @@ int run_panel_study(const Args& args) {
   const bool list = cli.flags.count("--list") > 0, collect = cli.flags.count("--collect") > 0;
   const bool ladder = cli.flags.count("--ladder") > 0;
   const std::string rung = cli.values.count("--rung") ? cli.values.at("--rung") : std::string();
+  const bool choices = cli.flags.count("--choices") > 0;
+  const std::string choice = cli.values.count("--choice") ? cli.values.at("--choice") : std::string();
   const PanelStudy s = read_panel_study(dir, tier);
+  if ((choices || !choice.empty()) && !s.has_choices) throw InputError(dir + "/study.toml has no [choices] table (needed by --choices and --choice)");
+  if ((choices || !choice.empty()) && (ladder || !rung.empty() || !point.empty()))
+    throw InputError("--choices and --choice go with neither --ladder, --rung nor --point");
   if ((ladder || !rung.empty()) && !s.has_ladder) throw InputError(dir + "/study.toml has no [ladder] table (needed by --ladder and --rung)");
   if ((ladder || !rung.empty()) && (list || !point.empty())) throw InputError("--ladder and --rung go with neither --list nor --point");
   auto unknown_point = [&]() {
@@ -246,9 +257,22 @@ int run_panel_study(const Args& args) {
     throw InputError("--point " + point + " is not a point of " + dir + "/study.toml (its points: " + names + ")");
   };
   if (list) {
-    for (const auto& p : s.points) std::cout << p.name << "\n";
+    if (choices) {
+      if (tier == s.choices.tier)
+        for (const auto& v : s.choices.variants) std::cout << v.name << "\n";
+    } else
+      for (const auto& p : s.points) std::cout << p.name << "\n";
     return 0;
   }
+  // the variant that --choice names, or an InputError listing them
+  auto variant_named = [&]() -> const PanelVariant& {
+    std::string names;
+    for (const auto& v : s.choices.variants) {
+      if (v.name == choice) return v;
+      names += (names.empty() ? "" : ", ") + v.name;
+    }
+    throw InputError("--choice " + choice + " is not a variant of " + dir + "/study.toml (its choices.variant names: " + names + ")");
+  };
   // the spacing of the ladder's rung that --rung names (one of ladder.dx), or an InputError listing them
   auto rung_dx = [&]() {
     char* end = nullptr;
@@ -266,6 +290,15 @@ int run_panel_study(const Args& args) {
       const std::string built_state = check_setup(run::load_case(st.case_file, st.overrides(p)));
       std::cout << "panel-study " << dir << " " << what << ": " << p.name << " sets up (" << built_state << ")" << std::endl;
     };
+    if (choices || !choice.empty()) {  // the choices' variants (or the one --choice names)
+      for (const auto& v : s.choices.variants)
+        if (choice.empty() || v.name == choice) {
+          const PanelStudy r = variant_study(s, v);
+          check(r, r.points.front(), "choices variant " + v.name);
+        }
+      if (!choice.empty()) variant_named();
+      return 0;
+    }
     if (ladder || !rung.empty()) {  // the ladder's rungs (or the one --rung names)
       for (double d : rung.empty() ? s.ladder.dx : std::vector<double>{rung_dx()}) {
         const PanelStudy r = rung_study(s, d);
@@ -283,11 +316,29 @@ int run_panel_study(const Args& args) {
   const bool record = cli.flags.count("--record") > 0, restore = cli.flags.count("--restore") > 0;
   if (record || restore) {
     if (record && restore) throw InputError("--record and --restore go one at a time");
+    if (choices || !choice.empty()) throw InputError("--record and --restore keep long runs: not --choices or --choice (their runs take minutes at choices.tier)");
     if (collect || !point.empty() || !rung.empty()) throw InputError("--record and --restore act on every point (or with --ladder every rung): no --collect, --point or --rung");
     fs::create_directories(out);
     return record ? record_panel_runs(s, out, ladder) : restore_panel_runs(s, out, ladder);
   }
   fs::create_directories(out);
+  if (!choice.empty()) {
+    const PanelStudy r = variant_study(s, variant_named());
+    run_panel_point(r, r.points.front(), out, cli);
+    return 0;
+  }
+  if (choices) {
+    if (!collect) {
+      const PanelStudy t = tier == s.choices.tier ? s : read_panel_study(dir, s.choices.tier);
+      for (const auto& p : t.points)
+        if (p.name == s.choices.point) run_panel_point(t, p, out, cli);
+      for (const auto& v : s.choices.variants) {
+        const PanelStudy r = variant_study(s, v);
+        run_panel_point(r, r.points.front(), out, cli);
+      }
+    }
+    return collect_panel_choices(s, out);
+  }
   if (!rung.empty()) {
     const PanelStudy r = rung_study(s, rung_dx());
     run_panel_point(r, r.points.front(), out, cli);

@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <ostream>
@@ -41,6 +42,22 @@ struct PanelLadder {
   std::string start_tier;
 };
 
+//! One alternative to a choice the specification leaves open (study.toml [[choices.variant]]): the choices' point at
+//! their tier with `set` added (README "Choices"; slamsph panel-study --choice NAME, folder OUT/<point>_<tier>_<name>).
+struct PanelVariant {
+  std::string name, why;
+  std::vector<std::string> set;
+};
+
+//! The sensitivity to the open choices (study.toml [choices]): one point at one tier, once as the case file has it
+//! and once per variant, each measured as the study points are; a measure that a variant moves by more than
+//! moved_rel is not determined by the paper's specification of the method.
+struct PanelChoices {
+  std::string point, tier, why;
+  double moved_rel = 0;
+  std::vector<PanelVariant> variants;
+};
+
 struct PanelStudy {
   std::string dir, tier, case_file, tier_why, base_point;
   toml::table toml;
@@ -55,6 +72,8 @@ struct PanelStudy {
   std::vector<PanelData> data;
   bool has_ladder = false;
   PanelLadder ladder;
+  bool has_choices = false;
+  PanelChoices choices;
 
   double start_velocity(const PanelPoint& p) const;
   double skipped_time(const PanelPoint& p) const;
@@ -93,6 +112,25 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
                                 const std::filesystem::path& out_dir, const std::string& tag, std::ostream& peaks, bool fields);
 //! The study of one ladder rung: the ladder's point alone, at spacing dx, from the ladder's start; tier "dx<mm>mm".
 PanelStudy rung_study(const PanelStudy& s, double dx);
+//! The study of one variant of the open choices: s read at choices.tier, the choices' point alone with the variant's
+//! settings added; tier "<choices.tier>_<variant>" (its folder OUT/<point>_<tier>_<variant>).
+PanelStudy variant_study(const PanelStudy& s, const PanelVariant& v);
+//! Reads study.toml [choices] (`ct`) into s.choices (its point among s.points, its tier among s's tiers); sets has_choices.
+void read_panel_choices(const toml::table& ct, PanelStudy& s);
+//! Measures the choices' point at its tier and every variant run so far into OUT/choices (choices.dat, choices.tex,
+//! choices_info.tex, series and bubble files), records its checks; 1 when one failed.
+int collect_panel_choices(const PanelStudy& s, const std::string& out);
+
+//! One measure of a run that the ladder and the choices tabulate and check (a time is shown, not checked).
+struct PanelMeasure {
+  std::string col, label, tex, unit;  //!< col: the column name in the .dat files
+  double scale;                       //!< value * scale in the tables
+  std::function<double(const PointResult&)> get;
+};
+//! Every probe's peak, the first probe's box-average peak and impulse, the largest trapped air area and pressure, and
+//! the time of the first probe's peak.
+std::vector<PanelMeasure> panel_measures(const PanelStudy& s);
+
 //! Measures the ladder's rungs run so far into OUT/ladder (ladder.dat, ladder.tex, series and bubble files),
 //! records its checks; 1 when one failed.
 int collect_panel_ladder(const PanelStudy& s, const std::string& out);

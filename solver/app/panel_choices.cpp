@@ -114,10 +114,7 @@ int collect_panel_choices(const PanelStudy& s, const std::string& out) {
   const run::CaseSpec base = run::load_case(s.case_file, {});
   harness::CheckLog log(base.id + "_choices");
   std::ofstream peaks(cdir / "peaks.dat");
-  peaks << "# slamsph panel-study " << base.id << " open choices, point " << C.point << ", tier " << C.tier << ", git " << kGitSha
-        << "\n# per run (case: the case file's choices; else the variant) and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s],"
-           " 10-90 % rise [s], FWHM [s], noise [Pa], peak of the box average over " << s.noise_width << " s [Pa], time without data in"
-           " the pulse window [s]\n# run probe peak t_peak impulse rise fwhm noise peak_box gap\n";
+  write_peaks_header(peaks, s, base.id + " open choices, point " + C.point + ", tier " + C.tier + " (run case: the case file's choices; else the variant)", "run");
 
   // the case file's choices: the tier's own run of the point
   const PanelStudy t = s.tier == C.tier ? s : read_panel_study(s.dir, C.tier);

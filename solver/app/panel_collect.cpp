@@ -145,6 +145,16 @@ void write_air_region(const PanelStudy& s, const PanelPoint& p, const fs::path& 
 //! air; writes series_<tag>.dat and bubble_<tag>.dat into out_dir, a row per probe into `peaks`, and (fields) the
 //! field pictures. r.ok is false (nothing measured) unless the run completed with the current
 //! configuration.
+void write_peaks_header(std::ostream& peaks, const PanelStudy& s, const std::string& what, const std::string& row) {
+  peaks << "# slamsph panel-study " << what << ", git " << kGitSha
+        << "\n# per " << row << " and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa]"
+           " (RMS of p minus its box average over " << s.noise_width << " s, after first contact),"
+           " peak of that box average [Pa] (a single sample's peak at one probe is sensitive: this one less so),"
+           " time without data (fluid kernel sum below numerics.probe_min_kernel_sum) in the pulse window [s]; a gap up to the"
+           " box width long is bridged linearly in the impulse, noise and box average, a longer one read as zero gauge\n"
+        << "# " << row << " probe peak t_peak impulse rise fwhm noise peak_box gap\n";
+}
+
 PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& out_dir,
                                 const std::string& tag, std::ostream& peaks, bool fields) {
   PointResult r;
@@ -245,13 +255,7 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
          << "\n# paper clock [s]: first contact (lowest point at the water level), right dent tip, left corner; v at contact [m/s];"
             " trapped-air region: largest air area [m^2/m] and mean air pressure [Pa]\n"
          << "# point U[m/s] deadrise[deg] t_contact t_right_dent t_left_corner v_contact V_bubble_max p_bubble_max\n";
-  peaks << "# slamsph panel-study " << base.id << ", tier " << s.tier << ", git " << kGitSha
-        << "\n# per point and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa]"
-           " (RMS of p minus its box average over " << s.noise_width << " s, after first contact),"
-           " peak of that box average [Pa] (a single sample's peak at one probe is sensitive: this one less so),"
-           " time without data (fluid kernel sum below numerics.probe_min_kernel_sum) in the pulse window [s]; a gap up to the"
-           " box width long is bridged linearly in the impulse, noise and box average, a longer one read as zero gauge\n"
-        << "# point probe peak t_peak impulse rise fwhm noise peak_box gap\n";
+  write_peaks_header(peaks, s, base.id + ", tier " + s.tier, "point");
   for (const PanelPoint& p : s.points) {
     const fs::path dir = s.run_dir(out, p);
     const PointResult r = measure_panel_point(s, p, dir, out, p.name, peaks, p.name == s.base_point);

@@ -54,10 +54,7 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
   const run::CaseSpec base = run::load_case(s.case_file, {});
   harness::CheckLog log(base.id + "_ladder");
   std::ofstream peaks(ldir / "peaks.dat");
-  peaks << "# slamsph panel-study " << base.id << " resolution ladder, point " << L.point << ", start " << L.start_gap << " m, git " << kGitSha
-        << "\n# per rung and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa],"
-           " peak of the box average over " << s.noise_width << " s [Pa], time without data in the pulse window [s] (bridged linearly in"
-           " the impulse, noise and box average when at most the box width long, else zero gauge)\n# rung probe peak t_peak impulse rise fwhm noise peak_box gap\n";
+  write_peaks_header(peaks, s, base.id + " resolution ladder, point " + L.point + ", start " + harness::fmt(L.start_gap, 6) + " m", "rung");
   // ladder.start_tier: that tier's run of the point, at the finest rung's spacing and its own start
   const bool by_start = !L.start_tier.empty();
   PointResult rs_start;

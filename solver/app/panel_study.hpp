@@ -137,6 +137,9 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out);
 //! The LaTeX note under a peak table: the probes with a gap in their pulse window ("where time", e.g. "U5.5_d4 P1 0.12~ms";
 //! `where` already LaTeX), and what the measures do with a gap.
 std::string gap_note(const std::vector<std::string>& gaps);
+//! The header of a peaks.dat (one row per `row` and probe: the columns measure_panel_point writes), for `what` (the
+//! study and its selection).
+void write_peaks_header(std::ostream& peaks, const PanelStudy& s, const std::string& what, const std::string& row);
 //! Writes the AirSample rows of point p's run folder `dir` (from its snapshots) into `file`, self-described, at full precision.
 void write_air_region(const PanelStudy& s, const PanelPoint& p, const std::filesystem::path& dir, const std::filesystem::path& file);
 //! The file name of the k-th field picture's data (k: index of study.toml field_times): field_<k>.dat.

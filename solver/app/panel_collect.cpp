@@ -417,14 +417,15 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
   };
   {
     std::ofstream tex(fs::path(out) / "peaks.tex");
-    tex << "\\begin{tabular}{lrr";
+    tex << "\\fitwidth{\\begin{tabular}{lrrr";
     for (std::size_t k = 0; k <= s.probes.size(); ++k) tex << "r";
-    tex << "}\\toprule point & $U$ [m/s] & deadrise [$^\\circ$]";
+    tex << "}\\toprule point & $U_0$ [m/s] & deadrise [$^\\circ$] & $v_c$ [m/s]";
     for (const auto& n : s.probes) tex << " & " << n << " [MPa]";
     tex << " & largest / $\\rho_0 c_0 v_c$\\\\\\midrule\n";
     for (const PanelPoint& p : s.points) {
       const PointResult& q = res.at(p.name);
-      tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << p.U << " & " << p.deadrise;
+      tex << "\\texttt{" << harness::latex_escape(p.name) << "} & " << p.U << " & " << p.deadrise << " & "
+          << (q.ok && std::isfinite(q.v_contact) ? f3(q.v_contact) : std::string("--"));
       double largest = 0;
       for (const auto& n : s.probes) {
         tex << " & " << (q.ok ? f3(q.pulse.at(n).peak / 1e6) : std::string("--"));
@@ -432,7 +433,7 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
       }
       tex << " & " << (q.ok ? f3(largest / water_hammer(p, q.v_contact)) : std::string("--")) << "\\\\\n";
     }
-    tex << "\\bottomrule\\end{tabular}\n";
+    tex << "\\bottomrule\\end{tabular}}\n";
     std::vector<std::string> gaps;
     for (const PanelPoint& p : s.points) {
       const PointResult& q = res.at(p.name);
@@ -440,7 +441,9 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
         for (const auto& n : s.probes)
           if (q.gap.at(n) > 0) gaps.push_back("\\texttt{" + harness::latex_escape(p.name) + "} " + n + " " + harness::fmt(1e3 * q.gap.at(n), 3) + "~ms");
     }
-    tex << "\n\n\\medskip{\\raggedright\\footnotesize " << gap_note(gaps) << "\\par}\n";
+    tex << "\n\n\\medskip{\\raggedright\\footnotesize $U_0$: the point's speed at $t = 0$ (its start); $v_c$: the panel's measured "
+           "speed at first contact. "
+        << gap_note(gaps) << "\\par}\n";
   }
   {  // the reference peaks on the same scale, the reference's speed at contact that of the study's inferred start (U at
      // start_height) and a gravity-only fall, sqrt(U^2 + 2 g start_height): the kinematics the paper clock assumes

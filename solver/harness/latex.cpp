@@ -69,8 +69,9 @@ std::string latex_escape(const std::string& text) {
 
 std::string checks_table(const std::vector<CheckRecord>& records, bool with_suite) {
   std::string t;
-  t += with_suite ? "\\begin{longtable}{p{0.13\\textwidth}p{0.2\\textwidth}rp{0.15\\textwidth}lp{0.29\\textwidth}}\n"
-                  : "\\begin{longtable}{p{0.24\\textwidth}rp{0.17\\textwidth}lp{0.36\\textwidth}}\n";
+  // the p columns take 0.69 / 0.70 of the text width: the r and l columns and the column gaps take the rest
+  t += with_suite ? "\\begin{longtable}{p{0.12\\textwidth}p{0.18\\textwidth}rp{0.14\\textwidth}lp{0.25\\textwidth}}\n"
+                  : "\\begin{longtable}{p{0.22\\textwidth}rp{0.16\\textwidth}lp{0.32\\textwidth}}\n";
   const std::string head = std::string(with_suite ? "\\textbf{suite} & " : "") +
                            "\\textbf{check} & \\textbf{measured} & \\textbf{expected} & \\textbf{verdict} & "
                            "\\textbf{why this bound}\\\\\\hline\n";

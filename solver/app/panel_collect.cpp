@@ -141,10 +141,6 @@ void write_air_region(const PanelStudy& s, const PanelPoint& p, const fs::path& 
   if (!f) throw InputError("panel-study --record: cannot write " + file.string());
 }
 
-//! Measures the run folder `dir` of point p of study s (its tier's overrides): events, probe pulses, the trapped
-//! air; writes series_<tag>.dat and bubble_<tag>.dat into out_dir, a row per probe into `peaks`, and (fields) the
-//! field pictures. r.ok is false (nothing measured) unless the run completed with the current
-//! configuration.
 void write_peaks_header(std::ostream& peaks, const PanelStudy& s, const std::string& what, const std::string& row) {
   peaks << "# slamsph panel-study " << what << ", git " << kGitSha
         << "\n# per " << row << " and probe: peak p [Pa], its time (paper clock) [s], impulse [Pa s], 10-90 % rise [s], FWHM [s], noise [Pa]"
@@ -155,6 +151,10 @@ void write_peaks_header(std::ostream& peaks, const PanelStudy& s, const std::str
         << "# " << row << " probe peak t_peak impulse rise fwhm noise peak_box gap\n";
 }
 
+//! Measures the run folder `dir` of point p of study s (its tier's overrides): events, probe pulses, the trapped
+//! air; writes series_<tag>.dat and bubble_<tag>.dat into out_dir, a row per probe into `peaks`, and (fields) the
+//! field pictures. r.ok is false (nothing measured) unless the run completed with the current
+//! configuration.
 PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const fs::path& dir, const fs::path& out_dir,
                                 const std::string& tag, std::ostream& peaks, bool fields) {
   PointResult r;

@@ -2,6 +2,7 @@
 //! \brief LaTeX escaping and check tables for the reports (see latex.hpp).
 #include "harness/latex.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace sph::harness {
@@ -60,6 +61,13 @@ std::string latex_escape(const std::string& text) {
       case '<': out += "$<$"; break;
       case '>': out += "$>$"; break;
       case '|': out += "$|$"; break;
+      case '/': {  // a path (two or more '/' in its word) may break after each '/'; "m/s" may not
+        std::size_t a = i, b = i;
+        while (a > 0 && text[a - 1] != ' ' && text[a - 1] != '\n') --a;
+        while (b < text.size() && text[b] != ' ' && text[b] != '\n') ++b;
+        out += std::count(text.begin() + a, text.begin() + b, '/') >= 2 ? "/\\allowbreak{}" : "/";
+        break;
+      }
       default: out += static_cast<char>(ch);
     }
     ++i;
@@ -69,9 +77,10 @@ std::string latex_escape(const std::string& text) {
 
 std::string checks_table(const std::vector<CheckRecord>& records, bool with_suite) {
   std::string t;
-  // the p columns take 0.69 / 0.70 of the text width: the r and l columns and the column gaps take the rest
-  t += with_suite ? "\\begin{longtable}{p{0.12\\textwidth}p{0.18\\textwidth}rp{0.14\\textwidth}lp{0.25\\textwidth}}\n"
-                  : "\\begin{longtable}{p{0.22\\textwidth}rp{0.16\\textwidth}lp{0.32\\textwidth}}\n";
+  // the p columns take 0.68 / 0.69 of the text width: the r and l columns and the column gaps take the rest
+  // (0.69 / 0.70 ran 4.7 / 0.8 pt past the margin with 7-digit measured values)
+  t += with_suite ? "\\begin{longtable}{p{0.11\\textwidth}p{0.18\\textwidth}rp{0.14\\textwidth}lp{0.25\\textwidth}}\n"
+                  : "\\begin{longtable}{p{0.22\\textwidth}rp{0.16\\textwidth}lp{0.31\\textwidth}}\n";
   const std::string head = std::string(with_suite ? "\\textbf{suite} & " : "") +
                            "\\textbf{check} & \\textbf{measured} & \\textbf{expected} & \\textbf{verdict} & "
                            "\\textbf{why this bound}\\\\\\hline\n";

@@ -1,6 +1,6 @@
 # slamsph: multiphase Riemann-SPH for slamming with air cushions.
 cmake_minimum_required(VERSION 3.25)
-project(slamsph VERSION 0.1.0 LANGUAGES C CXX)
+project(slamsph VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,7 +25,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 add_executable(slamsph_normalise ${CMAKE_SOURCE_DIR}/tools/normalise_source.cpp)
 # git sha and solver hash stamped into every output (re-read at each build)
 add_custom_target(version_header
-  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DNORMALISE=$<TARGET_FILE:slamsph_normalise> -DOUT=${CMAKE_BINARY_DIR}/generated/version.hpp
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DNORMALISE=$<TARGET_FILE:slamsph_normalise> -DOUT=${CMAKE_BINARY_DIR}/generated/version.hpp
           -DOUT_CPP=${CMAKE_BINARY_DIR}/generated/version.cpp -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version.hpp ${CMAKE_BINARY_DIR}/generated/version.cpp)
 add_dependencies(version_header slamsph_normalise)
@@ -34,9 +34,9 @@ function(slamsph_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 endfunction()
 
-# ---- core library: physics, numerics, harness --------------------------------------------------
+# ---- the engine's library: physics, numerics, case files, builders, outputs ----------------------
 file(GLOB_RECURSE SLAMSPH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.cpp)
-list(FILTER SLAMSPH_CORE_SOURCES EXCLUDE REGEX "/solver/app/")
+list(FILTER SLAMSPH_CORE_SOURCES EXCLUDE REGEX "/solver/(app|harness)/")
 add_library(slamsph_core STATIC ${SLAMSPH_CORE_SOURCES} ${CMAKE_BINARY_DIR}/generated/version.cpp)
 add_dependencies(slamsph_core version_header)
 target_include_directories(slamsph_core PUBLIC ${CMAKE_SOURCE_DIR}/solver ${CMAKE_BINARY_DIR}/generated)
@@ -44,6 +44,12 @@ target_link_libraries(slamsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX GSL::
                       ${HDF5_C_LIBRARIES})
 target_include_directories(slamsph_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 slamsph_warnings(slamsph_core)
+
+# ---- the check harness and report writing (check records, baselines, convergence measures, LaTeX tables) --------
+file(GLOB SLAMSPH_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/harness/*.cpp)
+add_library(slamsph_harness STATIC ${SLAMSPH_HARNESS_SOURCES})
+target_link_libraries(slamsph_harness PUBLIC slamsph_core)
+slamsph_warnings(slamsph_harness)
 
 # ---- exact solutions (also a user library) -----------------------------------------------------
 file(GLOB SLAMSPH_EXACT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/exact/*.cpp)
@@ -58,12 +64,13 @@ slamsph_warnings(slamsph_exact)
 # ---- CLI ---------------------------------------------------------------------------------------
 # the signal and data measures of the validation checks: a library of their own, unit-tested
 add_library(slamsph_measures STATIC ${CMAKE_SOURCE_DIR}/solver/app/validate_data.cpp)
-target_link_libraries(slamsph_measures PUBLIC slamsph_core)
+target_link_libraries(slamsph_measures PUBLIC slamsph_harness slamsph_core)
 slamsph_warnings(slamsph_measures)
 file(GLOB SLAMSPH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/app/*.cpp)
 list(REMOVE_ITEM SLAMSPH_APP_SOURCES ${CMAKE_SOURCE_DIR}/solver/app/validate_data.cpp)
 add_executable(slamsph ${SLAMSPH_APP_SOURCES})
-target_link_libraries(slamsph PRIVATE slamsph_measures slamsph_core slamsph_exact)
+target_link_libraries(slamsph PRIVATE slamsph_measures slamsph_harness slamsph_core slamsph_exact)
+target_compile_definitions(slamsph PRIVATE SLAMSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 slamsph_warnings(slamsph)
 
 # ---- tests -------------------------------------------------------------------------------------
@@ -75,7 +82,7 @@ file(GLOB SLAMSPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/
 foreach(src ${SLAMSPH_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE slamsph_measures slamsph_core slamsph_exact Boost::unit_test_framework)
+  target_link_libraries(${name} PRIVATE slamsph_measures slamsph_harness slamsph_core slamsph_exact Boost::unit_test_framework)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK SLAMSPH_SUITE="${name}" SLAMSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              SLAMSPH_NORMALISE="$<TARGET_FILE:slamsph_normalise>")
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
@@ -83,6 +90,9 @@ foreach(src ${SLAMSPH_UNIT_TESTS})
   add_test(NAME ${name} COMMAND ${name} --log_level=message)
   set_tests_properties(${name} PROPERTIES LABELS unit ENVIRONMENT "SLAMSPH_CHECK_DIR=${SLAMSPH_CHECK_DIR}")
 endforeach()
+# the case-file reference page is the output of `slamsph keys --markdown` (docs/user/case-file.md)
+add_test(NAME case_file_keys COMMAND slamsph keys --check ${CMAKE_SOURCE_DIR}/docs/user/case-file.md)
+set_tests_properties(case_file_keys PROPERTIES LABELS unit ENVIRONMENT "SLAMSPH_CHECK_DIR=${SLAMSPH_CHECK_DIR}")
 
 # verification studies: verification/studies/<name>.cpp, each an executable that writes data files
 # under build/verify/<name>/ and check records, and returns non-zero when a check fails.
@@ -90,7 +100,7 @@ file(GLOB SLAMSPH_STUDIES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/stu
 foreach(src ${SLAMSPH_STUDIES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(study_${name} ${src})
-  target_link_libraries(study_${name} PRIVATE slamsph_measures slamsph_core slamsph_exact)
+  target_link_libraries(study_${name} PRIVATE slamsph_measures slamsph_harness slamsph_core slamsph_exact)
   target_include_directories(study_${name} PRIVATE ${CMAKE_SOURCE_DIR}/solver)
   slamsph_warnings(study_${name})
   add_test(NAME ${name} COMMAND study_${name} --out ${CMAKE_BINARY_DIR}/verify/${name}

@@ -1,12 +1,9 @@
 //! \file engine.cpp
-//! \brief `make bench`: throughput of the whole Riemann-SPH step with the paper's scheme (Gaussian kernel
-//! 3h, pvrs_limited, Adami dummies, predictor-corrector = two rate evaluations per step, multiphase
-//! shifting with free-surface detection) on the 2D dam break of validation/dambreak_lobovsky2014 (water)
-//! at about 2e4, 8e4, 3e5 and 1e6 particles, and of validation/dambreak_lobovsky2014_air (water + air) at
-//! about 8e4, on 1 and 2 threads: particle-steps/s, pair evaluations/s, the split per phase, the
-//! parallel efficiency, peak resident bytes per particle; and the floating-point rate of the rate sweep
-//! against the machine's peak from an FMA microbenchmark. Medians of repeated timings; a benchmark,
-//! never a test. Usage: bench_engine WATER.toml AIR.toml OUT.csv [--quick]
+//! \brief `make bench`: throughput of the whole Riemann-SPH step of the paper's scheme on the 2D dam break of
+//! validation/dambreak_lobovsky2014 (water, about 2e4 to 1e6 particles) and _air (about 9.4e4), on 1 and 2 threads:
+//! particle-steps/s, pair evaluations/s, the split per phase, the parallel efficiency, peak RSS per particle, the rate
+//! sweep's GFLOP/s against an FMA peak (docs/dev/benchmark.md). Medians of repeated timings; never a test.
+//! Usage: bench_engine WATER.toml AIR.toml OUT.csv [--quick]
 #include <omp.h>
 #include <sys/resource.h>
 

@@ -23,5 +23,7 @@ int run_validate_case(const Args& args);
 //! `slamsph flat-plate-study DIR --tier default|paper --out OUT`: the flat-plate validation study.
 int run_flat_plate_study(const Args& args);
 int run_panel_study(const Args& args);
+//! `slamsph keys [--markdown] [--check PAGE]`: every case-file key as the readers check it (docs/user/case-file.md).
+int run_keys(const Args& args);
 
 }  // namespace sph::app

@@ -1,10 +1,9 @@
 //! \file flat_plate_study.cpp
-//! \brief `slamsph flat-plate-study DIR --tier default|paper --out OUT [--threads N]`: the flat-plate
-//! validation (cases.md §A): runs DIR/plate.toml with and without air, over plate lengths and a dx ladder
-//! (DIR/study.toml), each through run::run_case (cached by configuration hash), and measures per run:
-//! peak force, its time, impulse, FWHM pulse width, 10-90 % rise time, peak centre pressure and the
-//! escaping air speed before contact, with the time origin at the instant the plate bottom reaches the
-//! undisturbed water level (Ma 2016). Writes series/metrics .dat files and check records (suite = id).
+//! \brief `slamsph flat-plate-study DIR --tier default|paper --out OUT [--threads N]`: the flat-plate validation
+//! (cases.md §A, Ma et al. 2016): DIR/plate.toml with and without air, over plate lengths and a dx ladder
+//! (DIR/study.toml), each through run::run_case (cached by configuration hash). Per run: peak force, its time, impulse,
+//! FWHM, 10-90 % rise, peak centre pressure and escaping air speed before contact, timed from the instant the plate
+//! bottom reaches the undisturbed water level. Writes series/metrics .dat files and check records (suite = id).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -45,16 +44,14 @@ struct Metrics {
 
 using validate::noise_rms;
 
-//! The builder places water and plate on the particle lattice: the water surface and the plate bottom at t = 0.
+//! Where the builder placed water and plate on the particle lattice: the water surface and the plate bottom at
+//! t = 0 (its named points "water_level" and "lowest").
 struct Lattice {
   Real y_surface, y_bottom0;
 };
 Lattice lattice(const run::CaseSpec& spec) {
-  const Real dx = spec.run.dx;
-  const Real H = spec.geometry["water_depth"].value<double>().value();
-  const Real gap = spec.geometry["gap"].value<double>().value();
-  const Real y_surface = std::floor(H / dx + 1e-9) * dx;
-  return {y_surface, y_surface + std::floor(gap / dx + 1e-9) * dx};
+  const auto pts = validate::builder_points(spec);
+  return {pts.at("water_level").at(1), pts.at("lowest").at(1)};
 }
 
 //! One configuration of the study: the case with `overrides` (its centre probe is the builder's point "lowest", the

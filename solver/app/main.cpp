@@ -22,6 +22,7 @@ constexpr const char* kUsage =
     "  flat-plate-study  the flat-plate validation (air vs no air, lengths, ladder)\n"
     "  panel-study     an insulation-panel study: run its points (one process each, or all), collect the checks\n"
     "  validate-case   run a validation case and evaluate its checks: slamsph validate-case DIR --out OUT\n"
+    "  keys            every case-file key: type, default, allowed values, unit, meaning (--markdown: the reference page)\n"
     "  version         print the version, the git sha and the solver hash (the numerics: solver/ outside app/, harness/)\n"
     "Run 'slamsph <command> --help' for the options of a command.\n";
 
@@ -42,8 +43,9 @@ int main(int argc, char** argv) {
     if (command == "validate-case") return sph::app::run_validate_case(args);
     if (command == "flat-plate-study") return sph::app::run_flat_plate_study(args);
     if (command == "panel-study") return sph::app::run_panel_study(args);
+    if (command == "keys") return sph::app::run_keys(args);
     if (command == "version") {
-      std::cout << "slamsph 0.1.0 git " << sph::kGitSha << (sph::kGitDirty ? " (dirty)" : "") << " solver_hash " << sph::kSolverHash << "\n";
+      std::cout << "slamsph " << sph::kVersion << " git " << sph::kGitSha << (sph::kGitDirty ? " (dirty)" : "") << " solver_hash " << sph::kSolverHash << "\n";
       return 0;
     }
     std::cerr << "slamsph: unknown command '" << command << "'\n" << kUsage;

@@ -1,13 +1,9 @@
 //! \file panel_choices.cpp
-//! \brief `slamsph panel-study DIR --choices [--collect]`: the sensitivity of an insulation-panel study to the choices
-//! the method's specification leaves open (method.md [U], README "Choices"; study.toml [choices]). One point at one
-//! tier, run once as the case file has it (the tier's own run of the point) and once per [[choices.variant]] with that
-//! variant's settings added (OUT/<point>_<tier>_<variant>), each measured by the collect's own measurement
-//! (measure_panel_point) and tabulated with its change against the case file's choice.
-//! Writes OUT/choices/choices.dat, choices.tex (the table), choices_info.tex, peaks.dat, series_<tag>.dat and
-//! bubble_<tag>.dat (tag: "case" or the variant's name). Checks: every run completed, and per variant and measure
-//! (times excepted) |q_variant - q_case| / |q_case| <= choices.moved_rel: a measure that an open choice moves more is
-//! not determined by the paper's description of the method. Also the reading of [choices] and the variants' studies.
+//! \brief `slamsph panel-study DIR --choices [--collect]`: how far the choices the specification leaves open (method.md
+//! [U], docs/method/choices.md; study.toml [choices]) move an insulation-panel study: one point at one tier as the case
+//! file has it and once per [[choices.variant]] (OUT/<point>_<tier>_<variant>), measured by measure_panel_point into
+//! OUT/choices/. Checks: every run completed; per variant and measure (times excepted) |q_variant - q_case| / |q_case|
+//! <= choices.moved_rel (a measure an open choice moves more is not determined by the paper's description of the method).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -136,7 +132,7 @@ int collect_panel_choices(const PanelStudy& s, const std::string& out) {
     settings.push_back(set);
   }
   for (std::size_t k = 0; k < res.size(); ++k)
-    log.holds((k ? tags[k] : C.point + " at tier " + C.tier) + ": run completed", res[k].ok,
+    log.precondition((k ? tags[k] : C.point + " at tier " + C.tier) + ": run completed", res[k].ok,
               std::string(k ? "each variant is compared with the case file's run of the point" : "every variant is compared with it") +
                   " (run.json in " + dirs[k].string() + ": " + (res[k].status.empty() ? std::string("none") : res[k].status) +
                   "; slamsph panel-study --choices" + (k ? " or --choice " + tags[k] : std::string()) + ")");

@@ -1,12 +1,9 @@
 //! \file panel_collect.cpp
-//! \brief `slamsph panel-study ... --collect`: measures every point of an insulation-panel study and
-//! evaluates its checks (study.toml [checks.*], each with its tolerance and reason). Per point, on the
-//! paper's clock: kinematic events (the lowest point, the right dent and the left corner reaching the
-//! undisturbed water level), per probe the pulse (peak, time, impulse, 10-90 % rise, FWHM) and its
-//! noise, the trapped-air region between the dents (air volume and mean pressure from the snapshots).
-//! Writes OUT/peaks.dat, events.dat, bubble_<point>.dat, series_<point>.dat, field_<k>.dat and the
-//! LaTeX tables peaks.tex, references.tex (the checked reference peaks on the water-hammer scale), events.tex, tier.tex
-//! for the validation report.
+//! \brief `slamsph panel-study ... --collect`: measures every point of an insulation-panel study and evaluates its
+//! checks (study.toml [checks.*], each with its tolerance and reason). Per point, on the paper's clock: the kinematic
+//! events (lowest point, right dent, left corner at the undisturbed water level), per probe the pulse (peak, time,
+//! impulse, 10-90 % rise, FWHM) and its noise, the trapped air between the dents (volume, mean pressure). Writes OUT/
+//! peaks.dat, events.dat, bubble_<point>.dat, series_<point>.dat, field_<k>.dat, peaks.tex, references.tex, events.tex, tier.tex.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -164,8 +161,7 @@ PointResult measure_panel_point(const PanelStudy& s, const PanelPoint& p, const 
   validate::mark_used(dir.string());
   r.ok = true;
   const double t_skip = s.skipped_time(p);
-  const double dx = spec.run.dx;
-  const double y_s = std::floor(spec.geometry["water_depth"].value<double>().value() / dx + 1e-9) * dx;
+  const double y_s = validate::builder_points(spec).at("water_level").at(1);  // the still water on the lattice
   const auto pts = read_points(dir / "points.csv");
   const Trajectory tr = read_trajectory(dir);
   r.t_contact = crossing_time(tr, pts.at("lowest"), y_s, t_skip);
@@ -259,7 +255,7 @@ int collect_panel_study(const PanelStudy& s, const std::string& out) {
   for (const PanelPoint& p : s.points) {
     const fs::path dir = s.run_dir(out, p);
     const PointResult r = measure_panel_point(s, p, dir, out, p.name, peaks, p.name == s.base_point);
-    log.holds(p.name + ": run completed", r.status == "completed",
+    log.precondition(p.name + ": run completed", r.status == "completed",
               "every study point must have run to completion with the current configuration (run.json in " + dir.string() + ": " +
                   (r.status.empty() ? std::string("none") : r.status) + ")");
     events << p.name << " " << p.U << " " << p.deadrise << " " << r.t_contact << " " << r.t_right_dent << " " << r.t_left_corner << " "

@@ -1,10 +1,9 @@
 //! \file panel_fields.cpp
 //! \brief The field pictures of a panel study: the particles (position, pressure, phase) and dummies near the panel at
-//! the paper's instants (study.toml `field_times`), from the snapshot nearest each instant. The collect writes them for
-//! the base point into OUT as field_<k>.dat (drawn by reports/gnuplot/panel_common.gp); --record keeps the same files in
-//! a record, so that a restored run (no snapshots) still has its pictures. Only the picture's window is written
-//! (at 2 mm the whole domain is 8 MB an instant, the window about 0.9 MB, positions to 10 um), and the window travels in the file's
-//! header, so the script that draws it need not know the panel.
+//! the paper's instants (study.toml `field_times`), from the snapshot nearest each instant, as field_<k>.dat (drawn by
+//! reports/gnuplot/panel_common.gp); --record keeps them, so that a restored run (no snapshots) has its pictures. Only
+//! the picture's window is written (small enough for a record), and the window travels in the file's header, so the
+//! script that draws it need not know the panel.
 #include <cmath>
 #include <filesystem>
 #include <fstream>

@@ -1,13 +1,9 @@
 //! \file panel_ladder.cpp
-//! \brief `slamsph panel-study DIR --ladder [--collect]`: the resolution ladder of an insulation-panel study
-//! (study.toml [ladder]): one point run at each spacing of ladder.dx from one start (ladder.start_gap), each rung
-//! measured by the collect's own measurement (measure_panel_point), to show which measures converge.
-//! Writes OUT/ladder/ladder.dat, ladder.tex (the table), ladder_notes.tex (its marks), ladder_info.tex, peaks.dat,
-//! series_<rung>.dat and bubble_<rung>.dat. Checks: per measure, its two finest rungs within ladder.settled_rel of each other; the table also gives the observed order
-//! and GCI of the three finest rungs (generalised Richardson, harness::richardson), marked when they oscillate
-//! or diverge. With ladder.start_tier, that tier's run of the point (the finest rung's spacing, its own start) is
-//! measured beside them (series_start_<tier>.dat, ladder_start.dat, a table row) and each measure's change with the
-//! start alone is checked against ladder.settled_rel.
+//! \brief `slamsph panel-study DIR --ladder [--collect]`: the resolution ladder of an insulation-panel study (study.toml
+//! [ladder]): one point at each spacing of ladder.dx from one start (ladder.start_gap), measured by measure_panel_point,
+//! tabulated in OUT/ladder/ with the observed order and GCI of the three finest rungs (harness::richardson). Checks: per
+//! measure, the two finest rungs within ladder.settled_rel; with ladder.start_tier, that tier's run of the point (the
+//! finest spacing, its own start) beside them, each measure's change with the start alone within ladder.settled_rel.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -68,7 +64,7 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
     start_gap_other = ts.start_gap;
     const fs::path dir = ts.run_dir(out, *tp);
     rs_start = measure_panel_point(ts, *tp, dir, ldir, "start_" + L.start_tier, peaks, false);
-    log.holds(L.start_tier + " tier (start " + harness::fmt(1e3 * ts.start_gap, 4) + " mm): run completed", rs_start.ok,
+    log.precondition(L.start_tier + " tier (start " + harness::fmt(1e3 * ts.start_gap, 4) + " mm): run completed", rs_start.ok,
               "the " + L.start_tier + " tier's run of " + L.point + " is compared with the finest rung (run.json in " + dir.string() + ": " +
                   (rs_start.status.empty() ? std::string("none") : rs_start.status) + "; slamsph panel-study --tier " + L.start_tier +
                   " --point " + L.point + ")");
@@ -81,7 +77,7 @@ int collect_panel_ladder(const PanelStudy& s, const std::string& out) {
     const PanelPoint& p = rs.points.front();
     const fs::path dir = rs.run_dir(out, p);
     PointResult r = measure_panel_point(rs, p, dir, ldir, rs.tier, peaks, false);
-    log.holds(rs.tier + ": run completed", r.ok,
+    log.precondition(rs.tier + ": run completed", r.ok,
               "every rung of the ladder must have run to completion with the current configuration (run.json in " + dir.string() + ": " +
                   (r.status.empty() ? std::string("none") : r.status) + "; slamsph panel-study --rung " + harness::fmt(d, 6) + ")");
     dx.push_back(d);

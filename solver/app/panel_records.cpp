@@ -1,15 +1,9 @@
 //! \file panel_records.cpp
-//! \brief `slamsph panel-study DIR ... --record | --restore`: the records of a panel study's
-//! long runs. A paper-tier point or a fine ladder rung takes hours on two cores; its run folder (gigabytes of
-//! snapshots) lives in the build tree, which a fresh clone does not have. --record keeps what the collect measures of a
-//! completed run (run.json, config.resolved.toml, points.csv, bodies.csv, probes.csv, and the trapped-air series
-//! air_region.dat computed from the snapshots; for the base point also its field pictures field_<k>.dat, the particles
-//! near the panel at the paper's instants, panel_fields.cpp) in DIR/records/<run folder>/, small enough to commit; --restore copies a
-//! record back into OUT where OUT has no run of that folder, so that `make validate` on a fresh clone collects it as
-//! the run it is. A record is made and restored only for the configuration it was run with (run.json's configuration
-//! hash) and the solver code of this build (its solver hash: the SHA-1 of solver/ outside solver/app/ and
-//! solver/harness/, uncommitted changes included): a record of other numerics is refused by name, and that point runs
-//! again.
+//! \brief `slamsph panel-study DIR ... --record | --restore`: the records of a panel study's long runs (hours each; their
+//! run folders, gigabytes of snapshots, live in the build tree). --record keeps what the collect reads of a completed
+//! run (kRecordFiles, the trapped-air series air_region.dat, the base point's field pictures) in DIR/records/<run
+//! folder>/; --restore copies it back where OUT has no run of that folder. Both only for the run's configuration hash
+//! and this build's solver hash: a record of other numerics is refused by name, and that point runs again.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -100,7 +94,7 @@ int record_panel_runs(const PanelStudy& s, const std::string& out, bool ladder) 
     const bool pictures = !ladder && f.point.name == s.base_point;  // the collect draws the base point's fields only
     if (fs::exists(rec / "run.json") && run::read_text((rec / "run.json").string()) == run::read_text((dir / "run.json").string())) {
       std::cout << "panel-study --record: " << dir.string() << " already recorded in " << rec.string();
-      if (pictures && !fs::exists(rec / panel_field_file(0)))  // a record made before records kept the field pictures
+      if (pictures && !fs::exists(rec / panel_field_file(0)))  // a record without its field pictures: added from the run
         std::cout << " (its field pictures added: " << write_panel_fields(f.study, f.point, dir, rec) << " files)";
       std::cout << "\n";
       ++already;

@@ -1,20 +1,9 @@
 //! \file panel_study.cpp
-//! \brief `slamsph panel-study DIR --tier T --out OUT [--list | --point NAME | --collect] [--threads N]`:
-//! the insulation-panel validations (cases.md §B, §C). DIR/study.toml lists study points (impact
-//! velocity U, deadrise); each point is an independent run of DIR/<case> in OUT/<point>/ with its own
-//! run.json (cached by configuration hash), so that a sweep runs as separate processes (--point, one
-//! per process: make validate -jN, GNU parallel, a job array). --collect measures every point and
-//! evaluates the checks; without --point or --collect the points run one after another, then collect.
-//! --ladder / --rung DX: the resolution ladder of study.toml [ladder] instead (one point at several spacings,
-//! OUT/<point>_dx<mm>mm; collected by panel_ladder.cpp). --record / --restore: the records of long runs
-//! (panel_records.cpp).
-//!
-//! Start: the paper starts the panel with U at `start_height` (pivot above the water). A tier may start
-//! it lower, at `start_gap`, with the velocity of a gravity-only fall from start_height,
-//! v = sqrt(U^2 + 2 g (start_height - start_gap)); the skipped time (v - U)/g is added to the simulation
-//! clock, so every time reported is on the paper's clock (t_paper = t_run + t_skip). Each run ends
-//! after_contact_fall / U after the gravity-only contact time (sqrt(U^2 + 2 g start_height) - U) / g:
-//! the same fall past contact at every velocity (a slower panel takes longer over the same events).
+//! \brief `slamsph panel-study DIR --tier T --out OUT [--list | --point NAME | --collect] [--threads N]`: the
+//! insulation-panel validations (cases.md §B, §C). Each point of DIR/study.toml (U, deadrise) is an independent run of
+//! DIR/<case> in OUT/<point>_<tier>/ (cached by configuration hash), one per process with --point (make validate -jN, a
+//! job array); --collect measures them (panel_collect.cpp). --ladder / --rung DX: panel_ladder.cpp; --choices /
+//! --choice NAME: panel_choices.cpp; --record / --restore: panel_records.cpp. The start and the clock: start_velocity.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -154,6 +143,10 @@ PanelStudy read_panel_study(const std::string& dir, const std::string& tier) {
 }
 
 
+//! The start: a tier may start the panel lower than the paper, at start_gap, with the speed of a gravity-only fall
+//! from start_height, v = sqrt(U^2 + 2 g (start_height - start_gap)); the skipped (v - U)/g is added to the clock, so
+//! every time reported is on the paper's (t_paper = t_run + t_skip). Each run ends after_contact_fall / U after the
+//! gravity-only contact (sqrt(U^2 + 2 g start_height) - U) / g: the same fall past contact at every velocity.
 double PanelStudy::start_velocity(const PanelPoint& p) const {
   return std::sqrt(p.U * p.U + 2.0 * g * (start_height - start_gap));
 }
@@ -232,7 +225,7 @@ int run_panel_study(const Args& args) {
                  "  --record   copy every completed run of this tier (with --ladder: every rung) made with the current\n"
                  "             configuration and solver code from OUT into DIR/records/<folder>/, without its snapshots\n"
                  "  --restore  copy every record of DIR/records with the current configuration and solver code into OUT,\n"
-                 "             where OUT has no run of that folder (make validate does this first; README)\n"
+                 "             where OUT has no run of that folder (make validate does this first; docs/user/restart-and-records.md)\n"
                  "  --setup-only  build every point's initial state at this tier (or --point's; with --ladder every rung's,\n"
                  "             with --rung that rung's), take no step, write nothing:\n"
                  "             exit 0 when every point would start, 2 with the set-up error otherwise (--out not needed)\n";

@@ -43,7 +43,7 @@ struct PanelLadder {
 };
 
 //! One alternative to a choice the specification leaves open (study.toml [[choices.variant]]): the choices' point at
-//! their tier with `set` added (README "Choices"; slamsph panel-study --choice NAME, folder OUT/<point>_<tier>_<name>).
+//! their tier with `set` added (docs/method/choices.md; slamsph panel-study --choice NAME, folder OUT/<point>_<tier>_<name>).
 struct PanelVariant {
   std::string name, why;
   std::vector<std::string> set;

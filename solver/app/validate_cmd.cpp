@@ -1,10 +1,9 @@
 //! \file validate_cmd.cpp
-//! \brief `slamsph validate-case DIR [--tier default|paper] --out OUT [--threads N] [--quiet]`: runs the
-//! validation case DIR/case.toml through run::run_case at the tier's overrides (DIR/checks.toml
-//! [tiers.<tier>] set), reusing OUT/run when its run.json says "completed" with the same config_hash;
-//! then scales the curves (T = t sqrt(f g / L), P = p / (rho0 g L), Z = x / L), writes sim_/exp_<series>.dat,
-//! evaluates the [[check]] metrics (validate_data.hpp) into check records (suite = case id), and runs the
-//! [[compare]] variants (validate_compare.hpp).
+//! \brief `slamsph validate-case DIR [--tier default|paper] --out OUT [--threads N] [--quiet]`: runs DIR/case.toml
+//! through run::run_case at the tier's overrides (DIR/checks.toml [tiers.<tier>] set), reusing OUT/run when its
+//! run.json is "completed" with the same config_hash; scales the curves (T = t sqrt(f g / L), P = p / (rho0 g L),
+//! Z = x / L), writes sim_/exp_<series>.dat, evaluates the [[check]] metrics (validate_data.hpp) into check records
+//! (suite = case id) and runs the [[compare]] variants (validate_compare.hpp).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -169,7 +168,7 @@ int run_validate_case(const Args& args) {
   const std::string run_message = reused && !ran_ok ? json_field(slurp(run_dir / "run.json"), "message") : main_run.message;
   // a failed run still has its probes and snapshots up to the failure: the metrics are evaluated on
   // them, and a window the run did not reach fails (below)
-  log.holds("run completed", ran_ok, ran_ok ? "the case ran to t_end (" + std::string(reused ? "cached run" : "fresh run") + ")"
+  log.precondition("run completed", ran_ok, ran_ok ? "the case ran to t_end (" + std::string(reused ? "cached run" : "fresh run") + ")"
                                             : "the run failed before t_end: " + run_message);
 
   // ---- scaled curves ----

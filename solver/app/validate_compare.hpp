@@ -1,11 +1,9 @@
 //! \file validate_compare.hpp
-//! \brief What a numerical option changes in a validation case: `[[compare]]` tables of a case's
-//! checks.toml name a variant (--set overrides on top of the tier's), the probe series and the window
-//! to compare; `slamsph validate-case` runs the variant (cached like the main run) and writes, per
-//! series, the peak, its time, the impulse and the noise of the main run and the variant
-//! (compare_<name>.dat, compare_<name>.tex) and the variant's curve (sim_<series>_<name>.dat).
-//! Noise = RMS over the window of P - box_average(P, noise_width): the signal content faster than
-//! 1/noise_width. These are measurements for the report, not checks.
+//! \brief What a numerical option changes in a validation case: a `[[compare]]` table of checks.toml names a variant
+//! (--set overrides on top of the tier's), probe series and a window; validate-case runs it (cached like the main run)
+//! and writes per series the peak, its time, the impulse and the noise of both runs (compare_<name>.dat, .tex) and the
+//! variant's curve (sim_<series>_<name>.dat). Noise = RMS over the window of P - box_average(P, noise_width): the
+//! content faster than 1/noise_width. Measurements for the report, not checks.
 #pragma once
 
 #include <filesystem>

@@ -15,6 +15,7 @@
 #include <limits>
 #include <sstream>
 
+#include "cases/builders.hpp"
 #include "core/error.hpp"
 #include "version.hpp"
 
@@ -348,6 +349,20 @@ double rms_diff(const Curve& sim, const Curve& ref, Window w, int& used) {
   gsl_interp_accel_free(acc);
   gsl_interp_free(interp);
   return used > 0 ? std::sqrt(sum / used) : kNaN;
+}
+
+namespace {
+template <int D>
+std::map<std::string, std::vector<double>> points_of(const run::CaseSpec& spec) {
+  std::map<std::string, std::vector<double>> out;
+  for (const auto& [name, x] : cases::build_scene<D>(spec).points)
+    for (int d = 0; d < D; ++d) out[name].push_back(x[d]);
+  return out;
+}
+}  // namespace
+
+std::map<std::string, std::vector<double>> builder_points(const run::CaseSpec& spec) {
+  return spec.dim == 1 ? points_of<1>(spec) : spec.dim == 2 ? points_of<2>(spec) : points_of<3>(spec);
 }
 
 }  // namespace sph::app::validate

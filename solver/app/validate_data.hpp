@@ -11,6 +11,10 @@
 #include <utility>
 #include <vector>
 
+namespace sph::run {
+struct CaseSpec;
+}
+
 namespace sph::app::validate {
 
 struct Curve {
@@ -36,6 +40,9 @@ Table read_table(const std::string& path);
 //! The builder's named points of a run (OUT/points.csv, written by the runner): name -> (x, y) [m]
 //! (2D); with `vertical_last` (3D files): name -> (x, z), the last column as the vertical.
 std::map<std::string, std::pair<double, double>> read_points(const std::string& path, bool vertical_last = false);
+//! The builder's named points of a case at t = 0 (Scene::points) at full precision: the lattice facts (the water
+//! level, a body's lowest point) as the builder placed them, built from the case itself (no run needed).
+std::map<std::string, std::vector<double>> builder_points(const run::CaseSpec& spec);
 //! Touches DIR/used.stamp: a validation driver used (ran or reused) this run folder now, so that the
 //! report's stale-result list (scripts/validate) ignores folders no current configuration uses.
 void mark_used(const std::string& dir);

@@ -1,13 +1,9 @@
 //! \file rigid_body.hpp
-//! \brief Rigid bodies (paper Eq. 11-12, method.md §5): a body is a set of wall dummy particles moving
-//! rigidly with its centre: u_w = U0 + omega x r_w, a_w = dU0/dt + domega/dt x r_w + omega x (omega x r_w),
-//! r_w = R r_w0 (r_w0: the dummy's offset from the centre at t = 0). Free motion: dU0/dt = F/M + g and
-//!   2D (3 DOF): domega/dt = T/I about z (scalar theta, omega; M per unit depth [kg/m], I [kg m]);
-//!   3D (6 DOF): Euler's equations in the world frame, d(I_w omega)/dt = T, i.e.
-//!               domega/dt = I_w^-1 (T - omega x I_w omega), I_w = R I_body R^T, R from a unit quaternion q;
-//! per-axis locks (a locked translation keeps its initial velocity; a locked rotation axis, a world axis,
-//! keeps its initial angular velocity component), or a prescribed motion U0(t) = v0 + a0 t (no rotation).
-//! 1D bodies translate only. The stage update advance() is the one of the fluid (explicit midpoint).
+//! \brief Rigid bodies (paper Eq. 11-12, method.md §5): wall dummies moving rigidly with the centre, r_w = R r_w0,
+//! u_w = U0 + omega x r_w, a_w = dU0/dt + domega/dt x r_w + omega x (omega x r_w). Free motion: dU0/dt = F/M + g;
+//! 2D (3 DOF) domega/dt = T/I about z; 3D (6 DOF) Euler's equations in the world frame, domega/dt = I_w^-1 (T - omega x
+//! I_w omega), I_w = R I_body R^T, R from a unit quaternion. Per-axis locks (world axes) keep the initial velocity
+//! component; or a prescribed U0(t) = v0 + a0 t. 1D bodies translate only. advance(): the fluid's explicit midpoint.
 #pragma once
 
 #include <Eigen/Geometry>

@@ -13,7 +13,7 @@
 namespace sph::cases {
 
 Scene<2> build_dam_break_2d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real L = r.real("tank_length", std::nullopt, 0.0, 1e4, true);
   const Real top = r.real("tank_height", std::nullopt, 0.0, 1e4, true);
   const Real w = r.real("column_width", std::nullopt, 0.0, 1e4, true);

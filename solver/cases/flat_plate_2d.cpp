@@ -1,10 +1,8 @@
 //! \file flat_plate_2d.cpp
-//! \brief flat_plate_2d (cases.md §A, Ma et al. 2016): a tank [0, tank_width] of water depth H with
-//! Adami dummy walls, optionally air above it up to H + air_height under a lid, and a flat plate of
-//! length l and thickness t_p (a block of dummy particles, rigid body [[body]] plate_body) whose
-//! bottom face starts `gap` above the water, centred in the tank. Water hydrostatic (exact for the
-//! Tait EOS), air at its own hydrostatic pressure. The body's mass, locks and initial velocity come from
-//! its [[body]] table; its inertia defaults to that of a uniform block, M (l^2 + t_p^2)/12.
+//! \brief flat_plate_2d (cases.md §A, Ma et al. 2016): a tank [0, tank_width] of water depth H with Adami dummy walls,
+//! optionally air above it up to H + air_height under a lid, and a flat plate l x t_p (a block of dummies, rigid body
+//! [[body]] plate_body) centred in the tank, its bottom `gap` above the water. Water and air hydrostatic (exact for the
+//! Tait EOS); mass, locks and velocity from the [[body]] table, inertia by default that of the block, M (l^2 + t_p^2)/12.
 #include <cmath>
 
 #include "cases/builders.hpp"
@@ -15,7 +13,7 @@
 namespace sph::cases {
 
 Scene<2> build_flat_plate_2d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real dx = spec.run.dx;
   const int layers_default = default_wall_layers(spec);
   const Real W = r.real("tank_width", std::nullopt, 0.0, 1e3, true);

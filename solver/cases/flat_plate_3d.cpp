@@ -1,14 +1,9 @@
 //! \file flat_plate_3d.cpp
-//! \brief flat_plate_3d: the 3D flat plate (a box body, 6 DOF) above or in a tank of water (cases.md §A in
-//! 3D: Ma et al.'s plate is square). Tank [0, tank_length] x [0, tank_width] x [0, top] with Adami
-//! dummy walls (floor, four sides, a lid when there is air), water to water_depth H, optionally air above it
-//! to H + air_height, both hydrostatic (exact for the Tait EOS, method.md §10.3), mass rho dx^3. The plate:
-//! plate_length (x) x plate_width (y) x plate_thickness (z), a block of dummy particles on its own lattice,
-//! centred over the tank centre plus plate_offset, tilted by plate_tilt = [about x, about y] degrees (in
-//! that order) about its centre, its lowest point `gap` above the still water (gap < 0: submerged). Its
-//! inertia defaults to that of a uniform block (rotated with the tilt; [[body]] inertia overrides it in
-//! the body axes = the world axes at t = 0). Named points: lowest, water_level (the impact-time origin),
-//! bottom_centre (the centre of the bottom face, for a body-attached probe: [[probe]] at = "bottom_centre").
+//! \brief flat_plate_3d (cases.md §A in 3D: Ma et al.'s plate is square): a box body (6 DOF) over a tank [0, tank_length]
+//! x [0, tank_width] x [0, top] (Adami walls, a lid with air), water to H, optionally air to H + air_height, hydrostatic
+//! (method.md §10.3). The plate, plate_length x plate_width x plate_thickness on its own lattice, centred plus
+//! plate_offset, tilted by plate_tilt (about x, then y), its lowest point `gap` above the still water; inertia by default
+//! a uniform block's. Named points: lowest, water_level (the impact-time origin), bottom_centre (a body-attached probe).
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -19,7 +14,7 @@
 namespace sph::cases {
 
 Scene<3> build_flat_plate_3d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real dx = spec.run.dx;
   const int layers_default = default_wall_layers(spec);
   const Real L = r.real("tank_length", std::nullopt, 0.0, 1e3, true);

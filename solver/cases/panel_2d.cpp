@@ -1,19 +1,9 @@
 //! \file panel_2d.cpp
-//! \brief panel_2d (cases.md §B, §C): a parametric corrugated insulation panel (rigid body) falling
-//! onto water in a closed tank with air. The panel in its own frame: the face (bottom) on y = 0 from
-//! the left corner x = 0 to the right corner x = panel_width, the top at y = panel_thickness, lower
-//! corners chamfered by corner_chamfer; dents protrude below the face: dent k centred at dent_x[k],
-//! dent_width[k] wide, dent_protrusion[k] deep, its lower corners chamfered by dent_chamfer[k]. The
-//! panel is rotated by deadrise_deg (counter-clockwise: the right side up) about rotation_centre
-//! ("left_dent": the tip centre of the first dent, "left_corner", "centre" of the face), placed with
-//! that centre `gap` above the undisturbed water and the left corner (before rotation) at panel_x.
-//! The body is a shell of dummy particles on a lattice aligned with the panel (panel_layers deep), every
-//! axis-aligned edge moved to a lattice line (README, Choices: "a body's outline on the lattice").
-//! Named points (Scene::points, probes take them with `at`): the probes probe_names[k] at the panel
-//! coordinates (probe_x[k], probe_y[k]) (y = 0 the face, y = -protrusion a dent tip), "left_corner",
-//! "right_corner", "pivot", "lowest" (the lowest vertex) and, with two dents or more, "bubble_0..3":
-//! the quadrilateral between the first two dents below the face (the trapped-air region).
-//! Water hydrostatic, air hydrostatic under the lid (exact for the Tait EOS), as in tank_2d.
+//! \brief panel_2d (cases.md §B, §C): a parametric corrugated insulation panel (rigid body: a shell of panel_layers
+//! dummies on a lattice aligned with it) falling onto water under air in a closed tank, both hydrostatic as in tank_2d.
+//! Panel frame: the face y = 0 from x = 0 to panel_width, chamfered corners, dent k at dent_x[k], dent_width[k] wide,
+//! dent_protrusion[k] deep; rotated by deadrise_deg about rotation_centre, `gap` above the water. Named points: the
+//! probes probe_names[k] at (probe_x[k], probe_y[k]), left/right_corner, pivot, lowest, bubble_0..3 (the trapped air).
 #include <cmath>
 
 #include "cases/builders.hpp"
@@ -55,7 +45,7 @@ Polygon2 panel_outline(Real W, Real t, Real c, const std::vector<Dent>& dents) {
 }  // namespace
 
 Scene<2> build_panel_2d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real dx = spec.run.dx;
   const int layers_default = default_wall_layers(spec);
   const Real Wt = r.real("tank_width", std::nullopt, 0.0, 1e3, true);
@@ -112,7 +102,7 @@ Scene<2> build_panel_2d(const run::CaseSpec& spec) {
     nominal.push_back(d);
   }
 
-  // The panel on the particle lattice (as flat_plate_2d): every axis-aligned edge on a lattice line, so that
+  // The panel on the particle lattice (as flat_plate_2d; docs/method/choices.md): every axis-aligned edge on a lattice line, so that
   // the dummies, at (i + 1/2, j + 1/2) dx in the panel frame, sit dx/2 inside it and the outline is the one the
   // fluid meets. Widths, depths and chamfers go to the nearest multiple of dx, a dent's left edge to the nearest
   // lattice line of centre - width/2 (ties up); every named point moves with the edges (piecewise linear map).

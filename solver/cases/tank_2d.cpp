@@ -1,10 +1,8 @@
 //! \file tank_2d.cpp
-//! \brief tank_2d: a rectangular tank [0, width] x [0, top] with Adami dummy walls (wall_layers
-//! layers, >= 3h thick), water to water_depth H and optionally air above it to H + air_depth (then a
-//! lid closes the tank). Initial state hydrostatic (method.md §10.3), exact for the compressible EOS:
-//! dp/dz = rho(p) g_eff in each phase (Tait::hydrostatic_pressure), rho from the inverse EOS (Eq. 10),
-//! mass rho dx^2. The walls may move with a prescribed
-//! constant acceleration a (then g_eff = |g_y| + a_y): the (g - a) test of method.md §4.1.
+//! \brief tank_2d: a rectangular tank [0, width] x [0, top] with Adami dummy walls (wall_layers, >= 3h thick), water to
+//! water_depth H and optionally air above it to H + air_depth under a lid. Hydrostatic initial state (method.md §10.3),
+//! exact for the compressible EOS: dp/dz = rho(p) g_eff per phase, rho from the inverse EOS (Eq. 10), mass rho dx^2.
+//! The walls may move with a constant acceleration a (g_eff = |g_y| + a_y): the (g - a) test of method.md §4.1.
 #include <cmath>
 
 #include "cases/builders.hpp"
@@ -14,7 +12,7 @@
 namespace sph::cases {
 
 Scene<2> build_tank_2d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real width = r.real("width", std::nullopt, 0.0, 1e4, true);
   const Real H = r.real("water_depth", std::nullopt, 0.0, 1e4, true);
   const Real Ha = r.real("air_depth", 0.0, 0.0, 1e4);

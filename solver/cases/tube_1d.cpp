@@ -20,7 +20,7 @@ struct SideState {
 };
 SideState read_side(io::TableReader& r, const std::string& key, const run::CaseSpec& spec) {
   const toml::table* t = r.table(key, true);
-  io::TableReader s(*t, r.path(key));
+  io::TableReader s(*t, r.path(key), r.key_log());
   SideState out;
   out.phase = spec.phase_index(s.string("phase", spec.phases[0].name), s.path("phase"));
   out.rho = s.real("rho", std::nullopt, 0.0, 1e5, true);
@@ -31,7 +31,7 @@ SideState read_side(io::TableReader& r, const std::string& key, const run::CaseS
 }  // namespace
 
 Scene<1> build_shock_tube_1d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real x_i = r.real("x_interface", 0.0, -1e6, 1e6);
   const Real x_min = r.real("x_min", std::nullopt, -1e6, 1e6);
   const Real x_max = r.real("x_max", std::nullopt, -1e6, 1e6);
@@ -50,7 +50,7 @@ Scene<1> build_shock_tube_1d(const run::CaseSpec& spec) {
 }
 
 Scene<1> build_piston_1d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real x_min = r.real("x_min", std::nullopt, -1e6, 1e6);
   const Real x_max = r.real("x_max", std::nullopt, -1e6, 1e6);
   const int phase = spec.phase_index(r.string("phase", spec.phases[0].name), "geometry.phase");

@@ -1,13 +1,9 @@
 //! \file wedge_2d.cpp
-//! \brief wedge_2d (docs: verification/wedge_entry): a symmetric wedge of deadrise beta, apex down, entering
-//! water in a tank (Adami walls; air above to air_height under a lid when air_height > 0). The body: the two faces
-//! from the apex to the knuckles at +-half_breadth (height half_breadth tan beta), vertical sides above them, a flat
-//! top `height` above the apex; the apex `gap` above the still-water level on x = wedge_x. Each face's dummies lie
-//! on a lattice aligned with that face ((i + 1/2) dx along it, (j + 1/2) dx into the body, wedge_layers rows), so the
-//! fluid meets a straight face, not a staircase; the sides and the top on the axis-aligned lattice of the knuckles.
-//! Named points: "apex", "knuckle_right/left", "lowest", "water_level"; on the right face "R<k>" at distance
-//! point_distance[k] from the apex along it and "RF<k>" at x = point_fraction[k] c(fraction_time), c = Wagner's
-//! wetted half-width pi V t / (2 tan beta) with the body's initial speed V (the left face: "L<k>", "LF<k>").
+//! \brief wedge_2d (verification/wedge_entry): a symmetric wedge of deadrise beta, apex down, `gap` above the still water
+//! on x = wedge_x, in a tank (Adami walls; air to air_height under a lid). Faces from the apex to the knuckles at
+//! +-half_breadth, vertical sides, a flat top; each face's dummies on a lattice aligned with it (a straight face, not a
+//! staircase). Named points: apex, knuckle_right/left, lowest, water_level; R<k>/L<k> at point_distance[k] along a face,
+//! RF<k>/LF<k> at x = point_fraction[k] of Wagner's c(fraction_time) = pi V t / (2 tan beta) (V: the initial speed).
 #include <cmath>
 
 #include "cases/builders.hpp"
@@ -60,7 +56,7 @@ std::vector<Vec<2>> wedge_shell(const WedgeShape& w, Real dx, int layers) {
 }  // namespace
 
 Scene<2> build_wedge_2d(const run::CaseSpec& spec) {
-  io::TableReader r(spec.geometry, "geometry");
+  io::TableReader r(spec.geometry, "geometry", spec.key_log);
   const Real dx = spec.run.dx;
   const int layers_default = default_wall_layers(spec);
   const Real W = r.real("tank_width", std::nullopt, 0.0, 1e3, true);

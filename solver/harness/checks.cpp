@@ -65,6 +65,12 @@ bool CheckLog::holds(const std::string& check, bool ok, const std::string& reaso
   return add({suite_, check, ok ? 1.0 : 0.0, "true", ok, reason});
 }
 
+bool CheckLog::precondition(const std::string& check, bool ok, const std::string& reason) {
+  CheckRecord r{suite_, check, ok ? 1.0 : 0.0, "true", ok, reason};
+  r.precondition = true;
+  return add(std::move(r));
+}
+
 int CheckLog::failures() const {
   int n = 0;
   for (const auto& r : records_) n += r.pass ? 0 : 1;
@@ -83,7 +89,8 @@ void CheckLog::flush() {
   for (; written_ < records_.size(); ++written_) {
     const auto& r = records_[written_];
     out << clean(r.suite) << '\t' << clean(r.check) << '\t' << fmt(r.measured, 10) << '\t' << clean(r.expected)
-        << '\t' << (r.pass ? "PASS" : "FAIL") << '\t' << clean(r.reason) << '\n';
+        << '\t' << (r.pass ? "PASS" : "FAIL") << '\t' << clean(r.reason) << '\t'
+        << (r.precondition ? "precondition" : "comparison") << '\n';
   }
 }
 
@@ -110,6 +117,7 @@ std::vector<CheckRecord> read_records(const std::string& dir) {
       r.expected = col[3];
       r.pass = col[4] == "PASS";
       r.reason = col[5];
+      r.precondition = col.size() > 6 && col[6] == "precondition";
       out.push_back(std::move(r));
     }
   }

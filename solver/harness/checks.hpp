@@ -1,9 +1,8 @@
 //! \file checks.hpp
-//! \brief Check records: every verification check states its measured value, the expected value or
-//! bound, the verdict and the reason. Records are appended as one tab-separated line each to
-//! $SLAMSPH_CHECK_DIR/<suite>.tsv (when that variable is set) and collected by `slamsph checks-summary`
-//! into the report's summary table and the closing line "verify: N passed, N failed".
-//! Columns: suite, check, measured, expected, verdict (PASS|FAIL), reason.
+//! \brief Check records: every verification check states its measured value, the expected value or bound, the verdict
+//! and the reason. One tab-separated line each, appended to $SLAMSPH_CHECK_DIR/<suite>.tsv (when set), collected by
+//! `slamsph checks-summary` into the report's summary and the line "verify: N passed, N failed". Columns: suite, check,
+//! measured, expected, verdict (PASS|FAIL), reason, kind (comparison|precondition: "the run completed", tallied apart).
 #pragma once
 
 #include <string>
@@ -18,6 +17,7 @@ struct CheckRecord {
   std::string expected;  //!< e.g. "<= 1e-10", "2.0 +- 0.2", "0.30313 (rel 1e-5)"
   bool pass = false;
   std::string reason;    //!< why this bound: the source of the expected value
+  bool precondition = false;  //!< a condition of the comparisons (a run completed), not a comparison itself
 };
 
 //! Collects records of one suite and writes them to the check directory.
@@ -41,6 +41,8 @@ class CheckLog {
   bool within(const std::string& check, double measured, double lo, double hi, const std::string& reason);
   //! a boolean property; measured is recorded as 1 (true) or 0
   bool holds(const std::string& check, bool ok, const std::string& reason);
+  //! a precondition of the comparisons (e.g. "run completed"): recorded like holds(), tallied apart
+  bool precondition(const std::string& check, bool ok, const std::string& reason);
 
   bool add(CheckRecord r);
   const std::vector<CheckRecord>& records() const { return records_; }

@@ -1,12 +1,9 @@
 //! \file probes.hpp
-//! \brief Point pressure probes: Shepard interpolation over fluid particles (both phases),
-//! p(x) = sum_f p_f W V_f / sum_f W V_f (method.md §10.6); "no data" (NaN, written as nan) when
-//! sum_f W V_f < numerics.probe_min_kernel_sum, i.e. when no fluid is within reach: never a zero.
-//! Sensors ([[probe]] diameter > 0): the mean pressure over the sensor face, a segment (2D) or a disc (3D)
-//! of that diameter normal to [[probe]] normal, by Gauss-Legendre quadrature (GSL): 2D 8 points along the
-//! segment; 3D 4 radial points (weight r) x 12 angles (exact in angle for trigonometric polynomials of
-//! degree < 12). A point without data counts as ambient (0 gauge) while another point of the face has
-//! data; with no data on the whole face the sensor reads nan.
+//! \brief Point pressure probes (method.md §10.6): Shepard interpolation over fluid particles of both phases,
+//! p(x) = sum_f p_f W V_f / sum_f W V_f; "no data" (NaN, never a zero) when sum_f W V_f < numerics.probe_min_kernel_sum.
+//! Sensors ([[probe]] diameter > 0): the mean over the face (2D a segment, 3D a disc normal to [[probe]] normal) by
+//! Gauss-Legendre quadrature (GSL; 2D 8 points, 3D 4 radial x 12 angles); a point without data counts as 0 gauge while
+//! another point of the face has data; no data on the whole face: nan.
 #pragma once
 
 #include <gsl/gsl_integration.h>

@@ -26,7 +26,26 @@ std::string num(Real v) {
 }
 }  // namespace
 
-TableReader::TableReader(const toml::table& table, std::string prefix) : table_(table), prefix_(std::move(prefix)) {}
+TableReader::TableReader(const toml::table& table, std::string prefix, KeyLog* log)
+    : table_(table), prefix_(std::move(prefix)), log_(log) {}
+
+void TableReader::note(const std::string& key, std::string type, std::string fallback, std::string allowed) {
+  if (log_ != nullptr) log_->push_back({path(key), std::move(type), std::move(fallback), std::move(allowed)});
+}
+
+namespace {
+std::string interval(Real lo, Real hi, bool lo_open) { return (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "]"; }
+std::string names(const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  return list;
+}
+std::string numbers(const std::vector<Real>& v) {
+  std::string list;
+  for (Real x : v) list += (list.empty() ? "" : ", ") + num(x);
+  return "[" + list + "]";
+}
+}  // namespace
 
 bool TableReader::has(const std::string& key) const { return table_.contains(key); }
 
@@ -36,6 +55,7 @@ const toml::node* TableReader::get(const std::string& key) {
 }
 
 Real TableReader::real(const std::string& key, std::optional<Real> fallback, Real lo, Real hi, bool lo_open) {
+  note(key, "number", fallback ? num(*fallback) : "required", interval(lo, hi, lo_open));
   const toml::node* n = get(key);
   if (n == nullptr) {
     if (!fallback) throw InputError(path(key) + " is missing (a number in " + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "] is required)");
@@ -53,6 +73,7 @@ Real TableReader::real(const std::string& key, std::optional<Real> fallback, Rea
 }
 
 long TableReader::integer(const std::string& key, std::optional<long> fallback, long lo, long hi) {
+  note(key, "integer", fallback ? std::to_string(*fallback) : "required", "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   const toml::node* n = get(key);
   if (n == nullptr) {
     if (!fallback) throw InputError(path(key) + " is missing (an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "])");
@@ -68,6 +89,7 @@ long TableReader::integer(const std::string& key, std::optional<long> fallback, 
 }
 
 bool TableReader::boolean(const std::string& key, std::optional<bool> fallback) {
+  note(key, "boolean", fallback ? (*fallback ? "true" : "false") : "required", "true, false");
   const toml::node* n = get(key);
   if (n == nullptr) {
     if (!fallback) throw InputError(path(key) + " is missing (true or false)");
@@ -79,6 +101,11 @@ bool TableReader::boolean(const std::string& key, std::optional<bool> fallback) 
 }
 
 std::string TableReader::string(const std::string& key, std::optional<std::string> fallback) {
+  note(key, "string", fallback ? "\"" + *fallback + "\"" : "required", "");
+  return read_string(key, fallback);
+}
+
+std::string TableReader::read_string(const std::string& key, const std::optional<std::string>& fallback) {
   const toml::node* n = get(key);
   if (n == nullptr) {
     if (!fallback) throw InputError(path(key) + " is missing (a string)");
@@ -91,12 +118,11 @@ std::string TableReader::string(const std::string& key, std::optional<std::strin
 
 std::string TableReader::choice(const std::string& key, std::optional<std::string> fallback,
                                 const std::vector<std::string>& allowed) {
-  const std::string v = string(key, fallback);
+  note(key, "string", fallback ? "\"" + *fallback + "\"" : "required", names(allowed));
+  const std::string v = read_string(key, fallback);
   for (const auto& a : allowed)
     if (v == a) return v;
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
-  throw InputError(path(key) + " = \"" + v + "\" is not allowed (one of " + list + ")");
+  throw InputError(path(key) + " = \"" + v + "\" is not allowed (one of " + names(allowed) + ")");
 }
 
 namespace {
@@ -105,6 +131,8 @@ constexpr std::size_t kAnyLength = static_cast<std::size_t>(-1);
 
 std::vector<Real> TableReader::reals(const std::string& key, std::optional<std::vector<Real>> fallback, std::size_t n,
                                      Real lo, Real hi) {
+  note(key, n == kAnyLength ? "array of numbers" : "array of " + std::to_string(n) + " numbers", fallback ? numbers(*fallback) : "required",
+       "each in " + interval(lo, hi, false));
   const toml::node* node = get(key);
   if (node == nullptr) {
     if (!fallback)
@@ -135,6 +163,9 @@ std::vector<Real> TableReader::real_list(const std::string& key, std::optional<s
 
 std::vector<std::string> TableReader::strings(const std::string& key, const std::vector<std::string>& fallback,
                                              const std::vector<std::string>& allowed) {
+  std::string given;
+  for (const auto& f : fallback) given += (given.empty() ? "\"" : ", \"") + f + "\"";
+  note(key, "array of strings", "[" + given + "]", allowed.empty() ? "any" : "each one of " + names(allowed));
   const toml::node* node = get(key);
   if (node == nullptr) return fallback;
   std::string list;
@@ -153,6 +184,7 @@ std::vector<std::string> TableReader::strings(const std::string& key, const std:
 }
 
 const toml::table* TableReader::table(const std::string& key, bool required) {
+  note(key, "table", required ? "required" : "optional", "");
   const toml::node* n = get(key);
   if (n == nullptr) {
     if (required) throw InputError("[" + path(key) + "] is missing");
@@ -164,6 +196,7 @@ const toml::table* TableReader::table(const std::string& key, bool required) {
 }
 
 std::vector<const toml::table*> TableReader::tables(const std::string& key) {
+  note(key, "array of tables", "none", "");
   std::vector<const toml::table*> out;
   const toml::node* n = get(key);
   if (n == nullptr) return out;

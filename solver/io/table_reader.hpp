@@ -16,10 +16,18 @@
 
 namespace sph::io {
 
+//! One key as a reader reads it: its dotted path, type, default ("required" when none) and allowed values.
+//! `slamsph keys` documents the case file from these (docs/user/case-file.md).
+struct KeyUse {
+  std::string path, type, fallback, allowed;
+};
+using KeyLog = std::vector<KeyUse>;
+
 class TableReader {
  public:
-  //! `prefix` is the dotted path of the table ("numerics", "phase[1]"), used in messages.
-  TableReader(const toml::table& table, std::string prefix);
+  //! `prefix` is the dotted path of the table ("numerics", "phase[1]"), used in messages; every key read is
+  //! noted in `log` when one is given.
+  TableReader(const toml::table& table, std::string prefix, KeyLog* log = nullptr);
 
   bool has(const std::string& key) const;
   //! A real number (integers accepted) in [lo, hi] (or (lo, hi] with lo_open).
@@ -46,11 +54,15 @@ class TableReader {
   void finish() const;
 
   std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  KeyLog* key_log() const { return log_; }
 
  private:
   const toml::node* get(const std::string& key);
+  std::string read_string(const std::string& key, const std::optional<std::string>& fallback);
+  void note(const std::string& key, std::string type, std::string fallback, std::string allowed);
   const toml::table& table_;
   std::string prefix_;
+  KeyLog* log_;
   std::set<std::string> read_;
 };
 

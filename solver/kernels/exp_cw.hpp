@@ -1,10 +1,9 @@
 //! \file exp_cw.hpp
-//! \brief exp(x) for |x| <= 700 in plain arithmetic, so that a pair loop calling it vectorises (glibc's
-//! exp is a scalar call, a quarter of a step when it was used: README, Benchmark). Cody-Waite reduction
-//! x = n ln2 + r, |r| <= ln2/2, with ln2 split in a 32-bit head and a tail; exp(r) by its Taylor
-//! polynomial of degree 13 (truncation below 2e-17 relative on |r| <= 0.347); 2^n from the exponent bits.
-//! test_kernel checks it against std::exp: at most 2 ulp over the kernel's range [-9, 0] and |x| <= 700.
-//! No checks of range, NaN or infinity: the kernel calls it with x = -q^2, q < 3 only.
+//! \brief exp(x) for |x| <= 700 in plain arithmetic, so that a pair loop calling it vectorises (glibc's exp is a scalar
+//! call: docs/dev/benchmark.md). Cody-Waite reduction x = n ln2 + r, |r| <= ln2/2, ln2 split in a 32-bit head and a
+//! tail; exp(r) by its Taylor polynomial of degree 13 (below 2e-17 relative on |r| <= 0.347); 2^n from the exponent
+//! bits. test_kernel: at most 2 ulp from std::exp on [-9, 0] and |x| <= 700. No range, NaN or infinity checks: the
+//! kernel calls it with x = -q^2, q < 3 only.
 #pragma once
 
 #include <cmath>

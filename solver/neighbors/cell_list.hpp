@@ -1,14 +1,9 @@
 //! \file cell_list.hpp
-//! \brief Cell-linked list on a uniform grid covering the case domain, for neighbour searches within a
-//! radius R (3h plus a skin, so that the list built at the start of a step stays valid while particles
-//! move during it). Cells of side R / kSubcells, counting-sort order by cell (axis 0 fastest), and a visit
-//! of the particles whose cells meet the ball of radius R about a point: per row of cells along axis 0
-//! (a contiguous index range), the cells within the ball's chord at that row's nearest distance. With
-//! kSubcells = 2 a 2D visit offers about 2.0 candidates per neighbour within 3h, against 3.4 for the
-//! classic 3^D cells of side R (3 per axis: 1.7, but more rows; with the vectorised gather of
-//! pair_buffer.hpp, 2 was the fastest in 2D: README, Benchmark). The visit order is fixed (rows, then axis 0
-//! ascending), so every gather sum is independent of the thread count. Positions outside the grid are
-//! clamped into its edge cells, whose slabs the visit treats as unbounded (test_neighbors).
+//! \brief Cell-linked list on a uniform grid covering the case domain, for neighbour searches within a radius R (3h plus
+//! a skin, so that the list built at the start of a step stays valid while particles move during it): cells of side
+//! R / kSubcells (why 2: docs/dev/benchmark.md) in counting-sort order (axis 0 fastest), visited per row of cells along
+//! axis 0 within the ball's chord. The visit order is fixed, so every gather sum is independent of the thread count;
+//! positions outside the grid are clamped into the edge cells, whose slabs reach to infinity (test_neighbors).
 #pragma once
 
 #include <algorithm>

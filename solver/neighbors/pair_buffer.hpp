@@ -1,10 +1,9 @@
 //! \file pair_buffer.hpp
-//! \brief The neighbours of one particle, compacted: a sweep first collects the candidates of the cells
-//! (cell_list.hpp) that lie within the kernel support (the branchy part: about 1 candidate in 3 is kept), then runs
-//! its arithmetic over these contiguous arrays in loops the compiler vectorises (kernel exponential,
-//! sqrt, divisions). One buffer per thread, reused for every particle of a sweep (it grows, never
-//! shrinks: no allocation per particle or pair once warm). Neighbours keep the cell list's visit order,
-//! so every sum over them is independent of the thread count.
+//! \brief The neighbours of one particle, compacted: a sweep first collects the candidates of the cells (cell_list.hpp)
+//! that lie within the kernel support (the branchy part), then runs its arithmetic (kernel exponential, sqrt, divisions)
+//! over these contiguous arrays in loops the compiler vectorises. One buffer per thread, reused for every particle of a
+//! sweep (it grows, never shrinks: no allocation once warm); neighbours keep the cell list's visit order, so every sum
+//! over them is independent of the thread count.
 #pragma once
 
 #include <array>

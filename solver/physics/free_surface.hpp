@@ -1,21 +1,9 @@
 //! \file free_surface.hpp
-//! \brief Free-surface detection of the heavy phase (method.md §7.3; Marrone et al. 2010 with the
-//! divergence-of-position screen of Lee et al. 2008), air particles ignored (method.md §7.2 step 1):
-//!   sums over heavy-phase neighbours and wall dummies (walls count as fluid, as in DualSPHysics):
-//!     grad C_a = sum_b grad_a W_ab V_b,   M_a = sum_b V_b r_ba (x) grad_a W_ab   (r_ba = r_b - r_a),
-//!     div r_a = trace M_a = -sum_b r_ab . grad_a W_ab V_b   (= d in the bulk);
-//!   div r_a >= div_r_threshold and lambda_min(M_a) > lambda_threshold -> interior (A_3) (the screens of
-//!   Lee 2008 and Marrone 2010; div r alone misses a surface particle in the corner of a wall that rises
-//!   above the water: div r = 1.498 there on the regular 2D lattice, lambda_min = 0.5);
-//!   lambda_min(M_a) <= splash_lambda                -> splash / isolated (A_1) [U: method.md §7.3];
-//!   otherwise the outward normal n_a = -L_a grad C_a / |L_a grad C_a|, L_a = M_a^-1 (seed Eq. 16, with
-//!   r_ba so that n points out of the fluid), and the umbrella scan with T = r_a + h n_a: a is interior if
-//!   some heavy-phase neighbour b (walls excluded: a wall rising above the water beside a surface
-//!   particle does not cover it) has |r_ba| >= sqrt(2) h and |r_b - T| < h, or |r_ba| < sqrt(2) h and (2D)
-//!   |n.(r_b - T)| + |tau.(r_b - T)| < h, (3D) the angle between r_ba and n below pi/4; else surface (A_2).
-//! Then interior particles closer than vicinity_radius to a surface particle become near_surface with that
-//! particle's normal (Lind et al. 2012 / Khayyer et al. 2017 practice; the seed's A_2 is not defined
-//! further) [U]. With the radial Gaussian gradient M_a is symmetric (sum of w r_ba r_ba^T, w >= 0).
+//! \brief Free-surface detection of the heavy phase (method.md §7.3; Marrone et al. 2010, the div r screen of Lee et
+//! al. 2008), air ignored (§7.2 step 1), walls counted as fluid: grad C_a = sum_b grad_a W_ab V_b, M_a = sum_b V_b r_ba
+//! (x) grad_a W_ab, div r_a = trace M_a. div r_a >= div_r_threshold and lambda_min(M_a) > lambda_threshold: interior
+//! (A_3); lambda_min <= splash_lambda: splash (A_1) [U]; else the normal n_a = -L_a grad C_a / |L_a grad C_a|, L_a = M_a^-1
+//! (seed Eq. 16) and the umbrella scan decide (A_2 or A_3); interior within vicinity_radius of A_2: near_surface [U].
 #pragma once
 
 #include <Eigen/Dense>
@@ -52,6 +40,9 @@ struct SurfaceField {
 };
 
 namespace detail {
+//! The umbrella scan (method.md §7.3): whether neighbour b, at r_ba = r_b - r_a, covers a (outward normal n,
+//! T = r_a + h n): |r_ba| >= sqrt(2) h and |r_b - T| < h, or |r_ba| < sqrt(2) h and (2D) |n.(r_b - T)| + |tau.(r_b - T)|
+//! < h, (3D) the angle between r_ba and n below pi/4.
 template <int D>
 bool hides(const Vec<D>& r_ba, const Vec<D>& n, Real h) {
   const Real d = r_ba.norm();
@@ -166,7 +157,8 @@ void classify_particle(std::size_t i, const SurfaceSums& S, const PairBuffer<D>&
     return;
   }
   const Vec<D> n = -Lg / nrm;
-  bool hidden = false;  // the umbrella scan over the heavy-phase neighbours (walls excluded)
+  bool hidden = false;  // the umbrella scan over the heavy-phase neighbours (walls excluded: a wall rising above the water beside a
+  // surface particle does not cover it)
   for (int k = 0; k < nb.n && !hidden; ++k)
     if (heavy(k)) hidden = detail::hides<D>(-nb.rvec(k), n, h);
   out.cls[i] = hidden ? SurfaceClass::interior : SurfaceClass::surface;

@@ -1,18 +1,9 @@
 //! \file pressure_gradient.hpp
 //! \brief The renormalised pressure gradient of every fluid particle, for numerics.u_star_dp = "renormalised"
-//! (run/case_spec.hpp; verification/long_run/README.md): one neighbour sweep over the fluid particles of all
-//! phases and the wall dummies,
-//!   <grad p>_a = B_a^-1 sum_b (p_b - p_a) grad_a W_ab V_b,   B_a = -sum_b V_b r_ab (x) grad_a W_ab,
-//! with grad_a W_ab = F r_ab, r_ab = r_a - r_b (Randles & Libersky 1996; Bonet & Lok 1999): exact for a linear
-//! p whatever the neighbour set (a truncated kernel at a free surface included) as long as B_a is invertible;
-//! B_a = I for a full kernel on a regular lattice. A dummy enters with its volume dx^D and the pressure a's phase
-//! meets there (Walls::p_k, Eq. 9's extrapolation, which is the hydrostatic field's value at rest): the walls
-//! complete the kernel, so next to a wall B_a stays near I and only the free surface truncates it (measured:
-//! without the dummies the corner particles of the free surface fell back to rho g, and the long-run tank's
-//! energy excursion was 3.6e-4 instead of 2.6e-4 M g H/2). Where det B_a <= kMinDetB (splashes, isolated
-//! particles: few neighbours on one side) the gradient is the hydrostatic rho_a g instead [U].
-//! The u* of a pair then removes (<grad p>_a + <grad p>_b)/2 . (r_b - r_a) from p_L - p_R (Antuono et al. 2012's
-//! correction of the delta-SPH diffusion, applied to Eq. 4's pressure term).
+//! (docs/method/choices.md), over the fluid of all phases and the wall dummies (their volume dx^D, Eq. 9's p_k):
+//!   <grad p>_a = B_a^-1 sum_b (p_b - p_a) grad_a W_ab V_b,   B_a = -sum_b V_b r_ab (x) grad_a W_ab
+//! (Randles & Libersky 1996; Bonet & Lok 1999): exact for a linear p while B_a is invertible; rho_a g where det B_a <=
+//! kMinDetB [U]. u* removes (<grad p>_a + <grad p>_b)/2 . (r_b - r_a) from p_L - p_R (Antuono et al. 2012; Eq. 4).
 #pragma once
 
 #include <Eigen/Dense>
@@ -29,7 +20,7 @@ namespace sph::physics {
 //! bulk (0.998 on the regular 2D lattice, h = 1.2 dx), 0.37 in the outer row of a flat free surface (0.27-0.44
 //! jittered by +-0.2 dx, test_pressure_gradient), 0.09-0.12 in the corner particle of a square block and less in a splash. A free surface
 //! must be renormalised (that is where Eq. 4's term is inconsistent); with 0 a dam-break splash particle got a
-//! gradient large enough to blow the run up (u = 53 m/s at t = 0.46 s).
+//! gradient large enough to blow the run up (u = 53 m/s at t = 0.46 s; 2669fda, 2026-12-13).
 inline constexpr Real kMinDetB = 0.2;
 
 //! grad_p[a] for a < f.n_local [Pa/m]; V[b] = m_b / rho_b of every fluid particle (the rate sweep's scratch);

@@ -1,13 +1,9 @@
 //! \file riemann_sph.hpp
-//! \brief The Riemann-SPH rates, paper Eq. 3 (method.md §1.1), in one gather sweep over fluid and wall
-//! neighbours:  Drho_a/Dt = -2 rho_a sum_b (u*_ab - u_R) (dW/dr) V_b,
-//!              Du_a/Dt   = g - (2/rho_a) sum_b p*_ab grad_a W_ab V_b,
-//! with L = b, R = a, u_L = u_b.e_ab, u_R = u_a.e_ab, e_ab = r_ab/|r_ab|; (u*, p*) from the pairwise
-//! solver (a template parameter: no virtual call or option branch per pair). Wall dummies enter with
-//! u = u_w, p = p_d (Eq. 9) and the density and sound speed of the EOS of particle a's phase (Eq. 10).
-//! Body loads (method.md §5, the exact action-reaction form): a body dummy b receives
-//! F_ab = +2 p*_ab V_a V_b grad_a W_ab and the torque ((r_a + r_b)/2 - x_c) x F_ab, accumulated per fluid
-//! particle and body in body_force[a * n_bodies + k], body_torque[...] (summed in index order afterwards).
+//! \brief The Riemann-SPH rates, paper Eq. 3 (method.md §1.1), in one gather sweep over fluid and wall neighbours:
+//!   Drho_a/Dt = -2 rho_a sum_b (u*_ab - u_R) (dW/dr) V_b,   Du_a/Dt = g - (2/rho_a) sum_b p*_ab grad_a W_ab V_b,
+//! L = b, R = a (face_state.hpp); (u*, p*) from the pairwise solver, a template parameter (no virtual call per pair).
+//! Wall dummies: u_w, p_d (Eq. 9), the EOS of a's phase (Eq. 10). Body loads (method.md §5, action-reaction): dummy b
+//! receives F_ab = +2 p*_ab V_a V_b grad_a W_ab and the torque ((r_a + r_b)/2 - x_c) x F_ab, summed in index order.
 #pragma once
 
 #include <cmath>
@@ -35,11 +31,9 @@ struct RateScratch {
 //! The divergence of the heavy phase's shifts (mass-consistent density after the shift, shifting.hpp), formed by
 //! the corrector's sweep from the neighbours it has gathered: for a heavy-phase (phase 0) particle a,
 //!   div(delta r)_a = sum_b V_b (delta r_b - delta r_a) . grad_a W_ab over heavy-phase fluid neighbours (+ walls,
-//!   delta r = 0), V_b = m_b / rho0 (reference volumes: with m_b / rho_b a particle whose density had fallen
-//!   weighed more and pulled its neighbours down in turn, a runaway to negative densities); light phases: 0
-//!   (mass rides on the particles: a shift that spreads water particles must lower their density, or the water's
-//!   volume sum m/rho drifts from the area it covers, study shifting_disorder; applied to air too, the correction
-//!   fed back through the air pressure and blew air out of the hydrostatic tank).
+//!   delta r = 0), V_b = m_b / rho0 (reference volumes: with m_b / rho_b the densities run away to negative values);
+//!   light phases: 0 (a shift that spreads water particles must lower their density, or the water's volume sum m/rho
+//!   drifts from the area it covers; applied to the air, the correction blows it out of the tank: docs/method/choices.md).
 //! The pairs are those of this evaluation (phi^{n+1/2}), half a step before the shift is applied.
 struct ShiftDivergence {
   const Real* dr = nullptr;  //!< the heavy shifts, packed: component d of b at [D b + d] (light phases: 0) [m]

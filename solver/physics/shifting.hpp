@@ -1,18 +1,9 @@
 //! \file shifting.hpp
-//! \brief Multiphase particle shifting (method.md §7.1-7.2; seed Eqs. 14-15; Mokos et al. 2017,
-//! Khayyer, Gotoh, Shimizu 2019), one shift per step, applied after the corrector:
-//!   delta r'_a = -A_s h U dt grad C_a  (U = |u^n|_max of all fluid particles, the seed; or |u^n_a|),
-//!   step 1, heavy phase (air ignored, grad C over water + walls, free_surface.hpp), formed from the
-//!     classes, normals and grad C of the step's first rate sweep (at phi^n, riemann_sph.hpp):
-//!     splash: 0;  surface and near_surface: (I - n n) delta r'_a;  interior: delta r'_a;
-//!   step 2, light phases, after the corrector: delta r'_a with grad C over ALL fluid particles (water at
-//!     its shifted positions) + walls, no projection, U from u^{n+1}.
-//! Each |delta r_a| is capped at max_shift_over_dx * dx [U, method.md §7.1]. The seed mentions no
-//! correction of u, rho after the shift; with mass_consistent the water density follows the volume
-//! change of the shift, rho_a *= 1 - div(delta r)_a [U] (no Taylor correction of u), the divergence formed
-//! by the corrector's rate sweep from the heavy shifts of step 1 (riemann_sph.hpp, ShiftDivergence): the
-//! shifting needs no neighbour sweep of its own for the water. Within a step all shifts of a phase are
-//! computed from the same positions, then applied (independent of the thread count).
+//! \brief Multiphase particle shifting (method.md §7.1-7.2; seed Eqs. 14-15; Mokos et al. 2017; Khayyer, Gotoh, Shimizu
+//! 2019), once per step after the corrector: delta r'_a = -A_s h U dt grad C_a, U = |u^n_a| or the seed's |u^n|_max.
+//! Heavy phase (grad C over water + walls; classes and normals of the first rate sweep, free_surface.hpp): splash 0,
+//! surface and near_surface (I - n n) delta r'_a, interior delta r'_a; light phases: grad C over all fluid (water
+//! shifted) + walls, U from u^{n+1}. Cap max_shift_over_dx * dx [U]; mass_consistent: rho_a *= 1 - div(delta r)_a [U].
 #pragma once
 
 #include <algorithm>
@@ -140,6 +131,7 @@ Real shift_particles(Fluid<D>& f, const Walls<D>& w, const CellList<D>& fluid_ce
       shift[i] = scaled_shift<D>(prm, h, U_max, dt, f.u[a], gC);
     }
   }
+  // applied once every light shift is formed from the same positions: independent of the thread count
 #pragma omp parallel for schedule(static) reduction(max : moved)
   for (Index a = 0; a < N; ++a) {
     f.x[a] += shift[static_cast<std::size_t>(a)];

@@ -1,27 +1,9 @@
 //! \file wall_dummy.hpp
-//! \brief Adami et al. 2012 dummy-particle pressure, paper Eq. 9 (method.md §4):
-//!   p_d = [ sum_f p_f W_df + (g - a_d) . sum_f rho_f (r_d - r_f) W_df ] / sum_f W_df,
-//! summed over fluid particles of all phases (w.p, written to the snapshots); a dummy that sees no fluid
-//! gets p_d = 0 (unused). The pressure a phase-k particle meets at the dummy, w.p_k (numerics.dummy_pressure
-//! [U]), is one of
-//!   all_phases:    the same p_d (method.md §4 as written). Near the water line a dummy above the water surface
-//!                  extrapolates the water's hydrostatic gradient to p_d ~ p_i - rho_w g dy, hundreds of pascals
-//!                  below the air pressure, and that suction pulls air particles into the side walls
-//!                  (verification/hydrostatic_tank, validation/dambreak_lobovsky2014_air);
-//!   per_phase:     Eq. 9 summed over phase-k fluid only. Air trapped in the corner where the water surge meets
-//!                  a wall then meets only its own (low) pressure at the wall while the water drives it in:
-//!                  in the Lobovsky dam break with air an air particle crossed the right wall in 5 of 9 runs
-//!                  (CFL 0.19-0.25; README, Choices);
-//!   per_phase_max: per_phase for the heavy phase (0); a light phase meets the larger of its own value and the
-//!                  mean pressure sum_f p_f W_df / sum_f W_df of all fluid neighbours (no hydrostatic or
-//!                  acceleration term: with the water's rho (g - a_d) . r_df of a decelerating body the air met
-//!                  too much), so the suction above the water line stays away and trapped air is held back as
-//!                  hard as the water around it pushes (the dam break: no crossing in 6 of 6 runs). It also
-//!                  pushes the air out of a closing gap: the flat plate's air reduction of the peak force fell
-//!                  from 41 % to 20 % (paper 45.8 %), so per_phase stays the default (README "Choices").
-//! Its density and sound speed follow per interacting phase k
-//! from the inverse EOS (Eq. 10) of phase k, with p_k clipped to that phase's floor (cut-off, and above
-//! vacuum -B); stored as w.p_k, w.rho_k, w.c_k (layout [d * n_phases + k]).
+//! \brief Adami et al. 2012 dummy-particle pressure, paper Eq. 9 (method.md §4), over fluid particles of all phases:
+//!   p_d = [ sum_f p_f W_df + (g - a_d) . sum_f rho_f (r_d - r_f) W_df ] / sum_f W_df   (w.p; no fluid: 0, unused).
+//! The pressure phase k meets, w.p_k (numerics.dummy_pressure [U], docs/method/choices.md): all_phases p_d; per_phase
+//! Eq. 9 over phase k only; per_phase_max per_phase, a light phase at least the mean sum_f p_f W_df / sum_f W_df.
+//! w.rho_k, w.c_k from the inverse EOS of phase k (Eq. 10), p_k clipped to its floor (cut-off, above vacuum -B).
 #pragma once
 
 #include <algorithm>

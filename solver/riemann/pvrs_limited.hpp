@@ -1,13 +1,9 @@
 //! \file pvrs_limited.hpp
-//! \brief "pvrs_limited" (the paper's scheme): PVRS with the dissipation limiter, paper Eq. 5 /
-//! appendix Eq. 22 (method.md §1.3):
-//!   p* = (Z_R p_L + Z_L p_R + phi Z_L Z_R (u_L - u_R)) / (Z_L + Z_R),
-//!   phi = min{ lambda max[rho~ (u_L - u_R), 0], c_RL / D },
-//!   lambda = alpha h (c_a + c_b) / (2 D (u_L - u_R) r),  D = 2 Z_L Z_R/(Z_L + Z_R),
-//!   rho~ = 2 rho_L rho_R / (rho_L + rho_R),  c_RL = (c_R rho_R sqrt(rho_R) + c_L rho_L sqrt(rho_L)) / (sqrt(rho_L) + sqrt(rho_R)).
-//! lambda is never formed (0/0 at u_L = u_R): in compression (u_L > u_R) the (u_L - u_R) cancels and
-//!   phi = alpha h (c_a + c_b) rho~ / (2 D r), capped at c_RL / D; in expansion phi = 0.
-//! u* is Eq. 4's (the limiter acts on p* only), with numerics.u_star_dp and u_star_dp_limit (face_state.hpp).
+//! \brief "pvrs_limited" (the paper's scheme): PVRS with the dissipation limiter, paper Eq. 5 / appendix Eq. 22 (method.md §1.3):
+//!   p* = (Z_R p_L + Z_L p_R + phi Z_L Z_R (u_L - u_R)) / (Z_L + Z_R),   phi = min{ lambda max[rho~ (u_L - u_R), 0], c_RL / D },
+//!   lambda = alpha h (c_a + c_b) / (2 D (u_L - u_R) r),  D = 2 Z_L Z_R/(Z_L + Z_R),  rho~ = 2 rho_L rho_R / (rho_L + rho_R),
+//!   c_RL = (c_R rho_R sqrt(rho_R) + c_L rho_L sqrt(rho_L)) / (sqrt(rho_L) + sqrt(rho_R)). lambda is never formed (0/0 at
+//!   u_L = u_R): phi = alpha h (c_a + c_b) rho~ / (2 D r) in compression, 0 in expansion. u* is Eq. 4's (face_state.hpp).
 #pragma once
 
 #include <algorithm>

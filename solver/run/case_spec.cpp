@@ -36,10 +36,10 @@ eos::Tait CaseSpec::eos(int k) const {
 
 namespace {
 
-NumericsSpec read_numerics(const toml::table* t) {
+NumericsSpec read_numerics(const toml::table* t, io::KeyLog* log) {
   NumericsSpec n;
   if (t == nullptr) return n;
-  TableReader r(*t, "numerics");
+  TableReader r(*t, "numerics", log);
   n.kernel = r.choice("kernel", n.kernel, {"gaussian"});
   n.h_over_dx = r.real("h_over_dx", n.h_over_dx, 1.0, 3.0);
   n.riemann.kind = riemann::parse_kind(r.string("riemann", riemann::to_string(n.riemann.kind)), "numerics.riemann");
@@ -62,10 +62,10 @@ NumericsSpec read_numerics(const toml::table* t) {
   return n;
 }
 
-ShiftingSpec read_shifting(const toml::table* t, int dim) {
+ShiftingSpec read_shifting(const toml::table* t, int dim, io::KeyLog* log) {
   ShiftingSpec s;
   if (t == nullptr) return s;
-  TableReader r(*t, "shifting");
+  TableReader r(*t, "shifting", log);
   s.model = r.choice("model", s.model, {"none", "multiphase"});
   s.coefficient = r.real("coefficient", s.coefficient, 0.0, 100.0);
   s.velocity = r.choice("velocity", s.velocity, {"global_max", "local"});
@@ -77,11 +77,11 @@ ShiftingSpec read_shifting(const toml::table* t, int dim) {
   return s;
 }
 
-FreeSurfaceSpec read_free_surface(const toml::table* t, int dim) {
+FreeSurfaceSpec read_free_surface(const toml::table* t, int dim, io::KeyLog* log) {
   FreeSurfaceSpec s;
   s.div_r_threshold = dim == 3 ? 2.4 : dim == 2 ? 1.5 : 0.75;  // method.md §7.3 (half-plane values 1.234 / 1.968)
   if (t == nullptr) return s;
-  TableReader r(*t, "free_surface");
+  TableReader r(*t, "free_surface", log);
   s.div_r_threshold = r.real("div_r_threshold", s.div_r_threshold, 0.0, 3.0);
   s.lambda_threshold = r.real("lambda_threshold", s.lambda_threshold, 0.0, 1.0);
   s.splash_lambda = r.real("splash_lambda", s.splash_lambda, 0.0, 1.0);
@@ -93,9 +93,9 @@ FreeSurfaceSpec read_free_surface(const toml::table* t, int dim) {
   return s;
 }
 
-RunSpec read_run(const toml::table* t) {
+RunSpec read_run(const toml::table* t, io::KeyLog* log) {
   if (t == nullptr) throw InputError("[run] is missing (it needs t_end and dx)");
-  TableReader r(*t, "run");
+  TableReader r(*t, "run", log);
   RunSpec s;
   s.t_end = r.real("t_end", std::nullopt, 0.0, 1e6, true);
   s.dx = r.real("dx", std::nullopt, 0.0, 10.0, true);
@@ -109,15 +109,16 @@ RunSpec read_run(const toml::table* t) {
 
 }  // namespace
 
-CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides, const std::string& source) {
+CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides, const std::string& source, io::KeyLog* log) {
   for (const auto& o : overrides) io::apply_override(root, o);
   CaseSpec s;
   s.source_path = source;
   s.overrides = overrides;
-  TableReader top(root, "");
+  s.key_log = log;
+  TableReader top(root, "", log);
   {
     const toml::table* c = top.table("case", true);
-    TableReader r(*c, "case");
+    TableReader r(*c, "case", log);
     s.id = r.string("id", std::nullopt);
     s.builder = r.string("builder", std::nullopt);
     s.title = r.string("title", std::string());
@@ -132,7 +133,7 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
     throw InputError("[[phase]]: " + std::to_string(phases.size()) + " phases declared, at most " + std::to_string(kMaxPhases) +
                      " are allowed");
   for (std::size_t k = 0; k < phases.size(); ++k) {
-    TableReader r(*phases[k], "phase[" + std::to_string(k) + "]");
+    TableReader r(*phases[k], "phase[" + std::to_string(k) + "]", log);
     PhaseSpec p;
     p.name = r.string("name", std::nullopt);
     const std::string eos = r.choice("eos", std::string("tait"), {"tait"});
@@ -145,23 +146,23 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
       if (q.name == p.name) throw InputError("phase[" + std::to_string(k) + "].name = \"" + p.name + "\" is used twice");
     s.phases.push_back(p);
   }
-  s.numerics = read_numerics(top.table("numerics", false));
-  s.shifting = read_shifting(top.table("shifting", false), s.dim);
-  s.free_surface = read_free_surface(top.table("free_surface", false), s.dim);
-  s.run = read_run(top.table("run", false));
+  s.numerics = read_numerics(top.table("numerics", false), log);
+  s.shifting = read_shifting(top.table("shifting", false), s.dim, log);
+  s.free_surface = read_free_surface(top.table("free_surface", false), s.dim, log);
+  s.run = read_run(top.table("run", false), log);
   {
     std::vector<Real> g0(D, 0.0);
     if (D >= 2) g0[D - 1] = -9.81;
     s.gravity = g0;
     if (const toml::table* g = top.table("gravity", false)) {
-      TableReader r(*g, "gravity");
+      TableReader r(*g, "gravity", log);
       s.gravity = r.reals("g", g0, D, -1e4, 1e4);
       r.finish();
     }
   }
   {
     const toml::table* d = top.table("domain", true);
-    TableReader r(*d, "domain");
+    TableReader r(*d, "domain", log);
     s.domain_min = r.reals("min", std::nullopt, D, -1e6, 1e6);
     s.domain_max = r.reals("max", std::nullopt, D, -1e6, 1e6);
     r.finish();
@@ -170,7 +171,7 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
         throw InputError("domain.max[" + std::to_string(i) + "] must be greater than domain.min[" + std::to_string(i) + "]");
   }
   for (const toml::table* b : top.tables("body")) {
-    TableReader r(*b, "body[" + std::to_string(s.bodies.size()) + "]");
+    TableReader r(*b, "body[" + std::to_string(s.bodies.size()) + "]", log);
     BodySpec bs;
     bs.name = r.string("name", std::nullopt);
     bs.motion = r.choice("motion", bs.motion, {"free", "prescribed"});
@@ -195,7 +196,7 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
     s.bodies.push_back(bs);
   }
   for (const toml::table* p : top.tables("probe")) {
-    TableReader r(*p, "probe[" + std::to_string(s.probes.size()) + "]");
+    TableReader r(*p, "probe[" + std::to_string(s.probes.size()) + "]", log);
     ProbeSpec ps;
     ps.name = r.string("name", std::nullopt);
     ps.at = r.string("at", std::string());
@@ -226,7 +227,7 @@ CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides,
   return s;
 }
 
-CaseSpec load_case(const std::string& path, const std::vector<std::string>& overrides) {
+CaseSpec load_case(const std::string& path, const std::vector<std::string>& overrides, io::KeyLog* log) {
   toml::table root;
   try {
     root = toml::parse_file(path);
@@ -236,7 +237,7 @@ CaseSpec load_case(const std::string& path, const std::vector<std::string>& over
     if (e.source().begin.line > 0) msg << " (line " << e.source().begin.line << ", column " << e.source().begin.column << ")";
     throw InputError(msg.str());
   }
-  return parse_case(std::move(root), overrides, path);
+  return parse_case(std::move(root), overrides, path, log);
 }
 
 toml::table to_toml(const CaseSpec& s) {

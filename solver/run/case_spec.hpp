@@ -11,6 +11,7 @@
 
 #include "core/types.hpp"
 #include "eos/tait.hpp"
+#include "io/table_reader.hpp"
 #include "riemann/registry.hpp"
 
 namespace sph::run {
@@ -47,7 +48,7 @@ struct NumericsSpec {
   //! above the water line no longer extrapolates the water's hydrostatic gradient into the air) or
   //! "per_phase_max" (per_phase, but a light phase meets at least the mean pressure of all fluid neighbours:
   //! air caught against a wall under the surge is held back as the water pushes it; it also drives the air out
-  //! of the flat plate's gap, README "Choices").
+  //! of the flat plate's gap, docs/method/choices.md).
   std::string dummy_pressure = "per_phase";
   Real cfl = 0.25;                  //!< paper Eq. 8
   eos::PressureCutoff pressure_cutoff = eos::PressureCutoff::both_phases;  //!< method.md §3.1 [U]
@@ -65,7 +66,7 @@ struct ShiftingSpec {
   Real coefficient = 2.0;                //!< A_s of seed Eq. 14
   //! "local" (|u_a|, Mokos 2017, DualSPHysics) or "global_max" (the seed's |u|_max) [U]: with global_max the
   //! flat plate's 300-600 m/s air jets set the shift of every particle (to the cap, each step) and the air
-  //! cushion collapses (README "Choices").
+  //! cushion collapses (docs/method/choices.md).
   std::string velocity = "local";
   Real max_shift_over_dx = 0.1;          //!< cap |delta r| <= this * dx (DualSPHysics practice) [U]
   //! Density after the shift [U]: "none" (the seed mentions no correction) or "mass_consistent"
@@ -131,6 +132,7 @@ struct CaseSpec {
   toml::table geometry;              //!< builder-specific keys, validated by the builder
   std::string source_path;           //!< the case file it was read from
   std::vector<std::string> overrides;//!< the --set assignments applied
+  io::KeyLog* key_log = nullptr;     //!< when set, every key the parser and the builder read is noted (slamsph keys)
 
   //! Index of the phase named `name`; throws InputError naming `key` when absent.
   int phase_index(const std::string& name, const std::string& key) const;
@@ -141,9 +143,10 @@ struct CaseSpec {
 };
 
 //! Reads and validates a case file, applies the --set overrides (in order), fills the defaults.
-CaseSpec load_case(const std::string& path, const std::vector<std::string>& overrides);
-//! Parses an already-loaded TOML table (used by load_case and by tests).
-CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides, const std::string& source);
+CaseSpec load_case(const std::string& path, const std::vector<std::string>& overrides, io::KeyLog* log = nullptr);
+//! Parses an already-loaded TOML table (used by load_case and by tests); `log` notes every key read.
+CaseSpec parse_case(toml::table root, const std::vector<std::string>& overrides, const std::string& source,
+                    io::KeyLog* log = nullptr);
 //! The fully resolved specification as TOML (defaults included), written as config.resolved.toml.
 toml::table to_toml(const CaseSpec& spec);
 std::string resolved_text(const CaseSpec& spec);

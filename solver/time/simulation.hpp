@@ -1,11 +1,9 @@
 //! \file simulation.hpp
-//! \brief Simulation<D>: the multiphase Riemann-SPH state and its time step. Predictor-corrector
-//! (explicit midpoint, method.md §6): F^n at (t, phi^n); phi^{n+1/2} = phi^n + dt/2 F^n;
-//! F^{n+1/2}; phi^{n+1} = phi^n + dt F^{n+1/2}, for rho, u and r (Dr/Dt = u). Time step: paper Eq. 8,
-//! dt = CFL h / (c_max + |u|_max), also <= 0.25 sqrt(h/|g|) (method.md §3.2). The cell list is rebuilt
-//! (and particles reordered by cell) once per step for searches within 3h plus a skin of CFL*h (at least
-//! 0.25 h), so it stays valid while the particles move during the step (a visit starts from the current
-//! position: only the neighbour's own displacement since the rebuild must stay below the skin).
+//! \brief Simulation<D>: the multiphase Riemann-SPH state and its step, predictor-corrector (explicit midpoint, method.md
+//! §6): F^n at (t, phi^n); phi^{n+1/2} = phi^n + dt/2 F^n; F^{n+1/2}; phi^{n+1} = phi^n + dt F^{n+1/2}, for rho, u, r.
+//! Time step: paper Eq. 8, dt = CFL h / (c_max + |u|_max), also <= 0.25 sqrt(h/|g|) (method.md §3.2). The cell list is
+//! rebuilt (particles reordered by cell) once per step, for searches within 3h plus a skin of CFL*h (at least 0.25 h): a
+//! visit starts from the current position, so only the neighbour's own displacement must stay below the skin.
 #pragma once
 
 #include <vector>

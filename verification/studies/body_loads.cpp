@@ -1,11 +1,8 @@
 //! \file body_loads.cpp
-//! \brief Verification study body_loads (issue 4, method.md §4.1 test 3 and §5): (1) buoyancy of a fixed
-//! block submerged in a settled tank: F_y = rho0 g A per unit depth, torque ~ 0; (2) a free plate entering
-//! still water with g = 0: the momentum of body + fluid is conserved to round-off while no wall force
-//! acts (the body force is the exact reaction of the fluid-dummy pair forces); (3), (4) the same in 3D
-//! (flat_plate_3d): a fixed cube, F_z = rho0 g V; a tilted plate with six free degrees of freedom, linear
-//! momentum to round-off at dt and dt/2, angular momentum to the time integration's O(dt^2) (its drift
-//! falls 4 x when dt halves: a wrong lever, sign or gyroscopic term would leave an O(1) drift). Bounds: checks.toml.
+//! \brief Verification study body_loads (method.md §4.1 test 3 and §5; issue 4): the buoyancy of a fixed submerged
+//! block (2D, rho0 g A) and cube (3D, rho0 g V), without torque; a free plate entering still water with g = 0: the
+//! momentum of body + fluid conserved to round-off while no wall force acts (2D; 3D with six free degrees of freedom at
+//! dt and dt/2) and, in 3D, the angular momentum to the time integration's O(dt^2). Bounds: checks.toml.
 #include <cmath>
 #include <filesystem>
 #include <fstream>

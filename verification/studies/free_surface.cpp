@@ -1,14 +1,9 @@
 //! \file free_surface.cpp
-//! \brief Verification study free_surface (method.md §7.3, issue 5): the free-surface detection of
-//! physics/free_surface.hpp on shapes whose surface is known: a square patch, a circular patch (rings),
-//! a tank's free surface (Adami dummy walls below and at the sides), an isolated particle; in 2D and
-//! 3D (cube, tank); on the regular lattice and jittered ones (each coordinate + U(-eps, eps) dx).
-//! Detected = surface or splash (both "not interior"); the truth is the outer particle layer of the
-//! construction (the top row for the tank). Precision TP/(TP+FP), recall TP/(TP+FN); the angle between
-//! the detected outward normal and the exact one on the true surface (square corners excluded), checked
-//! farther than 3h from any wall dummy; within 3h of a wall that rises above the water the normal leans
-//! away from the wall (the dummies above the surface count in M and grad C): reported, not checked.
-//! Bounds: checks.toml. Writes detection.dat and detection.tex (one line per shape and jitter) and shape_*.dat.
+//! \brief Verification study free_surface (method.md §7.3, Marrone et al. 2010; issue 5): the detection of
+//! physics/free_surface.hpp on a square, a disc, a tank with Adami walls, a cube and a 3D tank, regular and jittered,
+//! with an isolated particle: precision and recall against the outer particle layer, the RMS angle of the outward
+//! normal farther than 3h from any wall dummy (within 3h: reported). Bounds: checks.toml.
+//! Writes detection.dat, detection.tex (one line per shape and jitter) and shape_*.dat.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

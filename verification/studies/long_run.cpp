@@ -1,11 +1,9 @@
 //! \file long_run.cpp
-//! \brief Verification study long_run (issue 7, item 5): the 2D hydrostatic water tank over >= 1e5 steps.
-//! Total energy E = sum_a m_a (|u_a|^2 / 2 - g . x_a + e(rho_a)), with the Tait internal energy per unit
-//! mass e(rho) = int_rho0^rho p(r) / r^2 dr (closed form below; p clipped at 0 below rho0 by the cut-off,
-//! so e = 0 there), and the mean bottom-row pressure, sampled every 500 steps. Checks (checks.toml): the
-//! energy change and growth between t_ref and t_end, the drift of the bottom pressure, the final profile.
-//! Each checks.toml [[run]] (overrides on top of [study] set) is run and checked; a run that fails records
-//! the failure (and the checks at the state it reached). Writes history_<run>.dat.
+//! \brief Verification study long_run (issue 7, item 5): the 2D hydrostatic water tank over >= 1e5 steps, once per
+//! checks.toml [[run]]: the total energy E = sum_a m_a (|u_a|^2 / 2 - g . x_a + e(rho_a)), e = int_rho0^rho p / r^2 dr
+//! (0 below rho0, where the cut-off clips p), and the mean bottom-row pressure every 500 steps; checked: the energy
+//! change and growth from t_ref, the bottom-pressure drift, the final profile (method.md §4.1). A failed run records
+//! its failure. Writes history_<run>.dat and rows_<run>.dat.
 #include <array>
 #include <cmath>
 #include <map>
@@ -156,7 +154,7 @@ int main(int argc, char** argv) {
                    std::to_string(b_G.max) + (failure.empty() ? "" : "; the run failed: " + failure));
       continue;
     }
-    log.holds(tag + "run completed", failure.empty(), failure.empty() ? "ran to t_end" : "the run failed: " + failure);
+    log.precondition(tag + "run completed", failure.empty(), failure.empty() ? "ran to t_end" : "the run failed: " + failure);
     log.at_least(tag + "steps run", static_cast<double>(sim.step_count()), static_cast<double>(min_steps), "issue 7: at least 1e5 steps");
     log.at_most(tag + "|E(t_end) - E(t_ref)| / (M g H / 2)", std::fabs(E1 - E_ref) / E_scale, b_E.max, b_E.why);
     log.at_most(tag + "(E(t_end) - E(t_ref)) / (M g H / 2)", (E1 - E_ref) / E_scale, b_G.max, b_G.why);

@@ -1,10 +1,8 @@
 //! \file panel_records.cpp
-//! \brief Verification study panel_records (issue 6): a panel-study run kept as a record
-//! (`panel-study --record`, no snapshots) and restored into a fresh output folder (`--restore`) must collect to the
-//! same measures and field pictures as the run itself; a record of other solver code or of another configuration is not restored, a folder
-//! holding a run of its own is left alone, and an interrupted run is not recorded. Runs the real slamsph on a copy of
-//! verification/panel_records (the LNG panel at 16 mm, one point) inside the output folder, so that nothing is written
-//! into the source tree.
+//! \brief Verification study panel_records (issue 6): a panel-study run recorded (`panel-study --record`, no snapshots)
+//! and restored into a fresh folder (`--restore`) collects to the run's own measures and field pictures; a record of
+//! other solver code or another configuration is not restored, a folder holding a run of its own is left alone, an
+//! interrupted run is not recorded. Runs the real slamsph on a copy of verification/panel_records inside --out.
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -145,7 +143,7 @@ int main(int argc, char** argv) {
                 "line the same (" +
                     std::to_string(a.size()) + " and " + std::to_string(b.size()) + " characters)");
     }
-    // a second --restore: the folder now holds the run, nothing is copied and nothing is said against the record
+    // a second --restore: the folder holds the run, nothing is copied and nothing is said against the record
     r = slamsph(shell_quote(study.string()) + base + " --restore --out " + shell_quote(restored.string()));
     log.holds("--restore leaves a folder holding the run alone",
               r.code == 0 && r.text.find("0 restored") != std::string::npos && r.text.find("not used") == std::string::npos,

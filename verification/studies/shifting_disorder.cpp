@@ -1,11 +1,9 @@
 //! \file shifting_disorder.cpp
-//! \brief Verification study shifting_disorder (issue 5, method.md §7): the dam break of the Lobovsky
-//! validation case at a coarse dx, run without shifting and with it (checks.toml [[run]]: the defaults,
-//! and the seed's literal scheme without the density update, reported only). At the sample
-//! times the free-surface detection classifies the water particles; over the bulk ones (class A_3 with
-//! no surface or splash particle within 3h) two disorder measures: the standard deviation of div r (= d on a regular lattice) and the RMS of
-//! h |grad C| (0 on a regular lattice; the quantity shifting drives down). At the last sample both must
-//! be lower with shifting. Bounds: checks.toml. Writes disorder.dat, disorder.tex and particles_<run>_t<t>.dat.
+//! \brief Verification study shifting_disorder (seed Eq. 14, method.md §7; issue 5): the Lobovsky dam break at a coarse
+//! dx, once per checks.toml [[run]] (no shifting; the default shifting, checked; no density update, reported). At each
+//! sample time, over the bulk water particles (interior, no surface or splash particle within 3h): the standard
+//! deviation of div r and the RMS of h |grad C|; at the last, both lower with shifting than without (checks.toml).
+//! Writes disorder.dat, disorder.tex and particles_<run>_t<t>.dat.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

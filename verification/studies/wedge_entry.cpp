@@ -1,10 +1,9 @@
 //! \file wedge_entry.cpp
-//! \brief Verification study wedge_entry: a symmetric wedge driven at constant V into still water, no gravity
-//! (wedge.toml, builder wedge_2d), against Wagner's theory and the similarity solution (exact/wedge_entry.hpp).
-//! For every deadrise and spacing of checks.toml: the face pressure of every snapshot after `sample_from` t_end
-//! as Cp against z/(V t); Cp_max, its z/(V t), the peak's x over Wagner's c(t), F/(rho V^3 t); their means over
-//! the samples and the spread of Cp_max (the collapse). make verify runs `dx`, make verify-full `dx_full` (the
-//! ladder: observed order and GCI of every measure, harness/convergence.hpp). Bounds and reasons: checks.toml.
+//! \brief Verification study wedge_entry (docs/cases.md §E; issue 34): a symmetric wedge driven at constant V into
+//! still water without gravity (wedge.toml, builder wedge_2d) against Wagner's theory and the similarity solution
+//! (exact/wedge_entry.hpp). Per deadrise and spacing of checks.toml, from `sample_from` t_end: Cp against z/(V t),
+//! Cp_max, its position, F/(rho V^3 t), the collapse. make verify runs `dx`; make verify-full `dx_full` (observed
+//! order and GCI, harness/convergence.hpp) and the variants. Bounds and reasons: checks.toml.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>

@@ -1,12 +1,8 @@
 //! \file test_panel.cpp
-//! \brief Unit tests of the panel_2d builder (issue 6): the LNG preset (validation/lng_panel/panel.toml)
-//! is placed on the particle lattice as its README states (every edge on a lattice line: at 8 mm the left corner
-//! 27.5 mm and the right dent's inner tip 11.2 mm above the left dent tip at 4 deg, at 2 mm 25.7 mm: exact values
-//! from the preset dimensions and the lattice rule), no fluid particle lies in the panel,
-//! the fluid keeps at least dx/2 from it, the body's dummies fill the lattice panel (every edge on a lattice line),
-//! every probe lies on the surface the fluid meets at every spacing of the ladder,
-//! changing a dimension in the case file moves the geometry, and bad panel descriptions are rejected
-//! naming the key.
+//! \brief Unit tests of the panel_2d builder (issue 6) on the LNG preset (validation/lng_panel/panel.toml): every edge
+//! on a lattice line (the corner and dent-tip heights at 8 and 2 mm, exact from the dimensions and the lattice rule),
+//! no fluid in the panel and none closer than dx/2, the dummies filling the lattice panel, every probe on the wetted
+//! surface at each spacing of the ladder, a case-file dimension moving the geometry, bad descriptions rejected by key.
 #define BOOST_TEST_MODULE panel
 #include <cmath>
 #include <string>

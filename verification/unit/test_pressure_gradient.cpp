@@ -1,11 +1,8 @@
 //! \file test_pressure_gradient.cpp
-//! \brief The renormalised pressure gradient of numerics.u_star_dp = "renormalised"
-//! (solver/physics/pressure_gradient.hpp) on a jittered 2D block of particles with free edges: it must
-//! reproduce a linear pressure field to round-off wherever it is used, the kernel truncated at an edge
-//! included (that is the point of the renormalisation: the hydrostatic tank's free surface), and fall back
-//! to rho g only where det B is small (the block's corners, a quarter kernel); with wall dummies along two sides
-//! (their pressures the field's values, as Adami's extrapolation gives at rest) the walls complete the kernel
-//! there, so only the corner away from both walls may fall back.
+//! \brief The renormalised pressure gradient of numerics.u_star_dp = "renormalised" (physics/pressure_gradient.hpp,
+//! docs/method/choices.md) on a jittered 2D block with free edges: a linear pressure field reproduced to round-off
+//! wherever it is used, the kernel truncated at an edge included, the rho g fallback only where det B is small (the
+//! corners); with wall dummies along two sides (Adami's pressures at rest) only at the corner away from both walls.
 #define BOOST_TEST_MODULE pressure_gradient
 #include "unit/test_support.hpp"
 

@@ -1,10 +1,8 @@
 //! \file test_rigid_body.cpp
-//! \brief Unit tests of the rigid-body dynamics and kinematics alone (solver/bodies/rigid_body.hpp,
-//! method.md §5, issue 4 item 1): the 6-DOF body integrated with the engine's explicit-midpoint stages
-//! (advance + set_acceleration, as Simulation::step does) against exact solutions: the torque-free
-//! symmetric top (Euler's equations, body-frame precession), a constant torque about a principal axis
-//! (3D reduces to the 2D body), Eq. 11's dummy velocity and acceleration against finite differences of
-//! the rigid motion, the rotation locks, and the checkpoint state round trip.
+//! \brief Unit tests of the rigid body alone (bodies/rigid_body.hpp, method.md §5; issue 4 item 1), integrated with the
+//! engine's explicit-midpoint stages: the torque-free symmetric top against its exact body-frame precession, a constant
+//! torque about a principal axis (3D = 2D), Eq. 11's dummy velocity and acceleration against finite differences of the
+//! rigid motion, the rotation locks, the checkpoint state round trip.
 #define BOOST_TEST_MODULE rigid_body
 #include "unit/test_support.hpp"
 

@@ -1,14 +1,9 @@
 //! \file test_surface_in_rates.cpp
-//! \brief The time step classifies the free surface inside its first rate sweep
-//! (riemann_sph_rates with `detect`, solver/physics/riemann_sph.hpp) instead of in a sweep of its own
-//! (detect_free_surface, free_surface.hpp). Both must give the same classes, normals and grad C for the
-//! same particles: checked on a jittered water block with a free top and right side over a floor and
-//! beside a left wall, alone (the same neighbours in the same order: identical to the last bit) and under
-//! a jittered air layer (the rate sweep sees the air neighbours and drops them with a zero volume: equal to
-//! round-off). The classes must also be the expected ones: surface particles along the free top and side.
-//! The same sweep of the corrector forms the divergence of the water's shifts (ShiftDivergence, the mass-consistent
-//! density): checked against the sum written out over every water particle and dummy (brute force, no cell list)
-//! for a random shift field.
+//! \brief The free-surface classification inside the first rate sweep (riemann_sph_rates with `detect`,
+//! physics/riemann_sph.hpp) against detect_free_surface (free_surface.hpp, method.md §7.3) on a jittered water block
+//! by a floor and a left wall: the same classes, normals and grad C (bit for bit alone, to round-off under air), the
+//! expected surface rows; and the corrector sweep's divergence of the shifts (ShiftDivergence, the mass-consistent
+//! density of method.md §7) against a brute-force sum over every water particle and dummy.
 #define BOOST_TEST_MODULE surface_in_rates
 #include "unit/test_support.hpp"
 

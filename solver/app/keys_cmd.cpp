@@ -1,0 +1,201 @@
+//! \file keys_cmd.cpp
+//! \brief `slamsph keys [--markdown] [--check FILE] [CASE.toml|DIR ...]`: every key of a case file, as the code
+//! reads it. Each case file given (default: every one under the repository's validation/ and verification/) is
+//! parsed and built with an io::KeyLog noting each key the parser and the builder read (type, default, allowed
+//! values); the union, with the units and meanings of key_meanings.cpp, is the reference page
+//! docs/user/case-file.md. --check compares that page with the output and records the checks (stale page, a key
+//! without a meaning, a meaning of no key read).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "app/commands.hpp"
+#include "app/key_meanings.hpp"
+#include "cases/builders.hpp"
+#include "core/error.hpp"
+#include "harness/checks.hpp"
+#include "run/case_spec.hpp"
+
+namespace sph::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct KeyDoc {
+  std::set<std::string> types, fallbacks, allowed;
+};
+//! (builder for [geometry] keys, else "") and the path with array indices as [] -> what the readers said
+using KeyTable = std::map<std::pair<std::string, std::string>, KeyDoc>;
+
+std::vector<fs::path> case_files(const std::vector<std::string>& roots) {
+  std::vector<fs::path> out;
+  for (const auto& r : roots) {
+    if (fs::is_regular_file(r)) out.emplace_back(r);
+    else if (fs::is_directory(r))
+      for (const auto& e : fs::recursive_directory_iterator(r))
+        if (e.is_regular_file() && e.path().extension() == ".toml") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+//! Parses and builds one case file with a key log; files that are not case files (no [case] builder) or that a
+//! reader refuses (the deliberate bad inputs of verification/failures) contribute the keys read until then.
+void note_case(const fs::path& file, KeyTable& keys, int& cases) {
+  toml::table root;
+  try {
+    root = toml::parse_file(file.string());
+  } catch (const toml::parse_error&) {
+    return;
+  }
+  const auto* c = root["case"].as_table();
+  if (c == nullptr || !(*c)["builder"].is_string()) return;
+  const std::string builder = (*c)["builder"].value_or(std::string());
+  io::KeyLog log;
+  try {
+    const run::CaseSpec spec = run::parse_case(root, {}, file.string(), &log);
+    if (spec.dim == 1) cases::build_scene<1>(spec);
+    else if (spec.dim == 2) cases::build_scene<2>(spec);
+    else cases::build_scene<3>(spec);
+    ++cases;
+  } catch (const std::exception&) {
+  }
+  static const std::regex index(R"(\[[0-9]+\])");
+  for (const auto& u : log) {
+    const std::string path = std::regex_replace(u.path, index, "[]");
+    KeyDoc& d = keys[{path.rfind("geometry.", 0) == 0 ? builder : std::string(), path}];
+    d.types.insert(u.type);
+    d.fallbacks.insert(u.fallback);
+    if (!u.allowed.empty()) d.allowed.insert(u.allowed);
+  }
+}
+
+std::string joined(const std::set<std::string>& s, const std::string& sep) {
+  std::string out;
+  for (const auto& x : s) out += (out.empty() ? "" : sep) + x;
+  return out;
+}
+
+std::string cell(std::string s) {
+  std::string out;
+  for (char ch : s) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
+//! The heading of the table a key belongs to: "[numerics]", "[[phase]]", "[geometry] of builder `panel_2d`".
+std::string section_of(const std::string& builder, const std::string& path) {
+  if (!builder.empty()) return "`[geometry]` of builder `" + builder + "`";
+  const std::string head = path.substr(0, path.find('.'));
+  if (head.size() > 2 && head.compare(head.size() - 2, 2, "[]") == 0) return "`[[" + head.substr(0, head.size() - 2) + "]]`";
+  return "`[" + head + "]`";
+}
+
+//! Sections in the order of a case file: the parser's tables, then each builder's [geometry].
+int section_rank(const std::string& builder, const std::string& path) {
+  static const std::vector<std::string> order = {"case", "phase[]", "numerics", "shifting", "free_surface", "run",
+                                                 "gravity", "domain", "body[]", "probe[]"};
+  if (!builder.empty()) return static_cast<int>(order.size());
+  const auto it = std::find(order.begin(), order.end(), path.substr(0, path.find('.')));
+  return static_cast<int>(it - order.begin());
+}
+
+std::string markdown(const KeyTable& keys_by_name, int cases) {
+  std::vector<std::pair<std::pair<std::string, std::string>, KeyDoc>> keys(keys_by_name.begin(), keys_by_name.end());
+  std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
+    const int ra = section_rank(a.first.first, a.first.second), rb = section_rank(b.first.first, b.first.second);
+    return ra != rb ? ra < rb : a.first.first < b.first.first;
+  });
+  std::map<std::pair<std::string, std::string>, const KeyMeaning*> meaning;
+  for (const auto& m : key_meanings()) meaning[{m.builder, m.path}] = &m;
+  std::ostringstream o;
+  o << "# Case-file keys\n\nGenerated by `build/slamsph keys --markdown > docs/user/case-file.md`; do not edit (`make verify` "
+       "fails when this page and the command's output differ). The type, default and allowed values are what the code's "
+       "readers (`solver/io/table_reader.hpp`) check; an unknown key is refused by name (exit 2). Read from the "
+    << cases << " case files of the repository.\n";
+  std::string section;
+  for (const auto& [id, d] : keys) {
+    if (d.types.count("table") || d.types.count("array of tables")) continue;  // the headings say these
+    const std::string s = section_of(id.first, id.second);
+    if (s != section) {
+      section = s;
+      o << "\n## " << s << "\n\n| key | type | default | allowed | unit | meaning |\n|---|---|---|---|---|---|\n";
+    }
+    const auto m = meaning.find(id);
+    const std::string key = id.second.substr(id.second.find('.') + 1);
+    o << "| `" << key << "` | " << joined(d.types, " or ") << " | " << cell(joined(d.fallbacks, " or ")) << " | "
+      << cell(joined(d.allowed, "; ")) << " | " << (m == meaning.end() ? "?" : m->second->unit) << " | "
+      << (m == meaning.end() ? "**no meaning written** (solver/app/key_meanings.cpp)" : cell(m->second->meaning)) << " |\n";
+  }
+  return o.str();
+}
+
+//! --check: the page is the command's output, every key has a meaning, every meaning names a key read.
+int check_page(const std::string& page, const std::string& text, const KeyTable& keys) {
+  harness::CheckLog log("case_file_keys");
+  std::ifstream in(page);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  log.holds("docs/user/case-file.md is the output of slamsph keys --markdown", ss.str() == text,
+            "the reference page is generated from the readers: regenerate it after a key changes");
+  std::set<std::pair<std::string, std::string>> read;
+  int without = 0;
+  for (const auto& [id, d] : keys) {
+    if (d.types.count("table") || d.types.count("array of tables")) continue;
+    read.insert(id);
+    bool found = false;
+    for (const auto& m : key_meanings()) found = found || (id.first == m.builder && id.second == m.path);
+    if (!found) std::cerr << "keys: no meaning for " << (id.first.empty() ? "" : id.first + ": ") << id.second << "\n";
+    without += found ? 0 : 1;
+  }
+  int stray = 0;
+  for (const auto& m : key_meanings())
+    if (!read.count({m.builder, m.path})) {
+      std::cerr << "keys: a meaning of no key read: " << m.builder << " " << m.path << "\n";
+      ++stray;
+    }
+  log.at_most("keys read without a written meaning", without, 0, "every key of the page has its unit and meaning");
+  log.at_most("meanings of keys no reader reads", stray, 0, "the meaning table lists the keys of the code only");
+  log.at_least("keys read from the repository's case files", static_cast<double>(read.size()), 100,
+               "the parser's own tables alone hold about 60 keys; the builders add the rest");
+  return log.failures() == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int run_keys(const Args& args) {
+  bool md = false;
+  std::string check;
+  std::vector<std::string> roots;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--markdown") md = true;
+    else if (args[i] == "--check" && i + 1 < args.size()) check = args[++i];
+    else if (args[i] == "--help") {
+      std::cout << "usage: slamsph keys [--markdown] [--check PAGE.md] [CASE.toml|DIR ...]\n";
+      return 0;
+    } else if (!args[i].empty() && args[i][0] == '-') throw InputError("keys: unknown option '" + args[i] + "' (allowed: --markdown, --check PAGE)");
+    else roots.push_back(args[i]);
+  }
+  if (roots.empty()) roots = {std::string(SLAMSPH_SOURCE_DIR) + "/validation", std::string(SLAMSPH_SOURCE_DIR) + "/verification"};
+  KeyTable keys;
+  int cases = 0;
+  for (const auto& f : case_files(roots)) note_case(f, keys, cases);
+  std::string builders;
+  for (const auto& b : cases::builder_names()) builders += (builders.empty() ? "\"" : ", \"") + b + "\"";
+  keys[{std::string(), "case.builder"}].allowed.insert(builders);  // read as a string, checked by the registry
+  const std::string text = markdown(keys, cases);
+  if (!check.empty()) return check_page(check, text, keys);
+  if (md) std::cout << text;
+  else
+    for (const auto& [id, d] : keys)
+      std::cout << (id.first.empty() ? "" : id.first + ": ") << id.second << "  " << joined(d.types, " or ") << "  default "
+                << joined(d.fallbacks, " or ") << "\n";
+  return 0;
+}
+
+}  // namespace sph::app

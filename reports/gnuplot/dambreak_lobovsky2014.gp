@@ -16,7 +16,7 @@ set xrange [2.0:4.0]
 set yrange [-0.5:6]
 set label 1 'raw samples above 6 clipped (see metrics table)' at graph 0.98, graph 0.6 right font ",7"
 replot
-# issue 5: with and without shifting
+# with and without shifting
 if (system('test -f '.dir.'/sim_sensor1_noshift.dat && echo y') eq 'y') {
   set output dir.'/pressure_shifting.pdf'
   unset label 1

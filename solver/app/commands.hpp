@@ -23,6 +23,8 @@ int run_validate_case(const Args& args);
 //! `slamsph flat-plate-study DIR --tier default|paper --out OUT`: the flat-plate validation study.
 int run_flat_plate_study(const Args& args);
 int run_panel_study(const Args& args);
+//! `slamsph study DIR [--list | --unit U | --collect | --record | --restore]`: any validation study folder.
+int run_study(const Args& args);
 //! `slamsph keys [--markdown] [--check PAGE]`: every case-file key as the readers check it (docs/user/case-file.md).
 int run_keys(const Args& args);
 

@@ -187,7 +187,9 @@ int run_flat_plate_study(const Args& args) {
   const std::string &dir = cli.dir, &tier = cli.tier, &out = cli.out;
   const toml::table study = toml::parse_file((fs::path(dir) / "study.toml").string());
   io::TableReader top(study, "");
-  const std::string case_file = (fs::path(dir) / io::TableReader(*top.table("study", true), "study").string("case", std::nullopt)).string();
+  io::TableReader head(*top.table("study", true), "study");
+  head.choice("driver", std::nullopt, {"flat-plate-study"});
+  const std::string case_file = (fs::path(dir) / head.string("case", std::nullopt)).string();
   const toml::table* tiers = top.table("tiers", true);
   io::TableReader tr(*io::TableReader(*tiers, "tiers").table(tier, true), "tiers." + tier);
   const double dx = tr.real("dx", std::nullopt, 1e-5, 1);
@@ -353,7 +355,7 @@ int run_flat_plate_study(const Args& args) {
              "number of every $\\Delta x$: the builder puts the plate on the lattice) and the impulse runs to $t_0 + "
           << harness::fmt(1e3 * impulse_after, 3) << "$~ms on every rung (" << starts << "): rungs started from different snapped gaps, or integrated to the run's "
              "end, would give orders that are not evidence of convergence.\\par}\n";
-  // 4. what the particle shifting changes (issue 5): the air run at the tier's dx without it (reported)
+  // 4. what the particle shifting changes: the air run at the tier's dx without it (reported)
   {
     const Metrics off = run_and_measure(case_file, with({set_dx(dx)}, shift_off), fs::path(out) / ("air_noshift_dx" + harness::fmt(dx, 4)),
                                         cli, noise_width, impulse_after);

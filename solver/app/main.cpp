@@ -22,6 +22,7 @@ constexpr const char* kUsage =
     "  flat-plate-study  the flat-plate validation (air vs no air, lengths, ladder)\n"
     "  panel-study     an insulation-panel study: run its points (one process each, or all), collect the checks\n"
     "  validate-case   run a validation case and evaluate its checks: slamsph validate-case DIR --out OUT\n"
+    "  study           any validation study folder: --list its units, --unit U runs one, --collect the checks\n"
     "  keys            every case-file key: type, default, allowed values, unit, meaning (--markdown: the reference page)\n"
     "  version         print the version, the git sha and the solver hash (the numerics: solver/ outside app/, harness/)\n"
     "Run 'slamsph <command> --help' for the options of a command.\n";
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "flat-plate-study") return sph::app::run_flat_plate_study(args);
     if (command == "panel-study") return sph::app::run_panel_study(args);
     if (command == "keys") return sph::app::run_keys(args);
+    if (command == "study") return sph::app::run_study(args);
     if (command == "version") {
       std::cout << "slamsph " << sph::kVersion << " git " << sph::kGitSha << (sph::kGitDirty ? " (dirty)" : "") << " solver_hash " << sph::kSolverHash << "\n";
       return 0;

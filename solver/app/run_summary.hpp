@@ -1,5 +1,5 @@
 //! \file run_summary.hpp
-//! \brief summary.json of a completed run (issue 4, item 2): for every signal of probes.csv and
+//! \brief summary.json of a completed run: for every signal of probes.csv and
 //! bodies.csv (probe pressures, each body's F_x, F_y per metre, torque, F_y total) its peak, time of
 //! peak, impulse, 10-90 % rise time and width at half maximum (validate::pulse), on the raw clock and,
 //! when the builder defined the points "lowest" (on the first body) and "water_level", relative to

@@ -52,7 +52,7 @@ class CellList {
 
   //! Counting sort of the positions by cell; returns `order` (sorted k holds old order[k]).
   //! After the caller permutes its arrays with `order`, cell c holds particles [start(c), start(c+1)).
-  //! No per-particle key or per-cell fill array is kept (memory per particle, issue 8): the cell of a
+  //! No per-particle key or per-cell fill array is kept (to save memory per particle): the cell of a
   //! particle is computed twice, and the scatter advances start_[c + 1] (counts shifted by one cell), which
   //! ends as the start of cell c + 1.
   const std::vector<Index>& build(const std::vector<Vec<D>>& x) {

@@ -108,7 +108,7 @@ void permute(std::vector<T>& v, const std::vector<Index>& order, std::vector<T>&
 }
 
 //! The same through a scratch of another trivially copyable type at least as wide, copied back instead
-//! of swapped: a buffer that is dead at that point serves any field (memory per particle, issue 8).
+//! of swapped: a buffer that is dead at that point serves any field (to save memory per particle).
 template <class T, class S>
 void permute_through(std::vector<T>& v, const std::vector<Index>& order, std::vector<S>& scratch) {
   static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_copyable_v<S> && sizeof(T) <= sizeof(S),

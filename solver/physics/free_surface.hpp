@@ -36,7 +36,7 @@ struct SurfaceField {
   std::vector<Vec<D>> grad_C;  //!< grad C over heavy phase + walls [1/m]
   std::vector<Vec<D>> normal;  //!< outward unit normal of surface particles, and for near_surface ones
                                //!< that of the nearest surface particle (zero otherwise)
-  std::vector<Real> div_r;     //!< div r [-] (lambda_min(M) is not kept: memory per particle, issue 8)
+  std::vector<Real> div_r;     //!< div r [-] (lambda_min(M) is not kept, to save memory per particle)
 };
 
 namespace detail {
@@ -216,7 +216,7 @@ void detect_free_surface(const Fluid<D>& f, const Walls<D>& w, const CellList<D>
   resize_surface(f, out);
   const Real h = W.h(), r2_max = W.support_radius2(), V_w = w.volume;
   // V = m/rho once per particle (bit-identical to forming it per pair); `scratch` (the caller's, e.g. a
-  // buffer of the rate sweep: memory per particle, issue 8) holds it, then the near-surface distances
+  // buffer of the rate sweep, to save memory per particle) holds it, then the near-surface distances
   std::vector<Real>& V = scratch;
   V.resize(f.x.size());
   {

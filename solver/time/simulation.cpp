@@ -304,7 +304,7 @@ void Simulation<D>::step() {
     timers_.shifting += seconds_since(t0);
   }
   t0 = Clock::now();
-  u0_ = fluid_.u;  // x^n is not kept: the corrector forms it as x^{n+1/2} - dt/2 u^n (memory per particle, issue 8)
+  u0_ = fluid_.u;  // x^n is not kept: the corrector forms it as x^{n+1/2} - dt/2 u^n (to save memory per particle)
   rho0_ = fluid_.rho;
   const Real half = 0.5 * dt_;
   bodies0_ = bodies_;
@@ -359,7 +359,7 @@ void Simulation<D>::step() {
   }
 }
 
-// Memory per particle (issue 8): grad C borrows the reordering's scratch vec_scratch_ for the first rate sweep
+// To save memory per particle, grad C borrows the reordering's scratch vec_scratch_ for the first rate sweep
 // (the shifting turns it into the shifts in place), and div(delta r) the buffer of the classification's div r
 // (form_heavy_shifts); a step takes both back before it reorders.
 template <int D>
@@ -402,7 +402,7 @@ template <int D>
 void Simulation<D>::form_heavy_shifts() {
   // The classes, normals and grad C of the first rate sweep (at phi^n), with u^n: grad C, in vec_scratch_'s buffer,
   // becomes the heavy phase's shifts in place; the classification's div r buffer becomes that of div(delta r)
-  // (the corrector's sweep fills it): surface().div_r is empty after a step (memory per particle, issue 8)
+  // (the corrector's sweep fills it): surface().div_r is empty after a step (to save memory per particle)
   if constexpr (D >= 2) {
     physics::heavy_shifts(fluid_, shifting_params(), h_, dt_, surface_, surface_.grad_C);
     div_shift_.swap(surface_.div_r);

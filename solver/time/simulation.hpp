@@ -117,9 +117,10 @@ class Simulation {
   bool walls_sorted_ = false;
   Real t_ = 0, dt_ = 0;
   long step_ = 0;
-  // Memory per particle is a target (issue 8): u0_, rho0_ hold u^n, rho^n only from the copy after the first
-  // rate evaluation to the corrector (x^n is not kept: the corrector forms it from x^{n+1/2}); before, they are
-  // the scratch of the reordering, and vec_scratch_ is that of the reordering and of grad C (then the shifts). One set of rates serves both stages (F^n is dead once the predictor has used it).
+  // Memory per particle is to be kept low: u0_, rho0_ hold u^n, rho^n only from the copy after the first rate
+  // evaluation to the corrector (x^n is not kept: the corrector forms it from x^{n+1/2}); until that copy, they
+  // are the scratch of the reordering, and vec_scratch_ is that of the reordering and of grad C (then the
+  // shifts). One set of rates serves both stages (F^n is dead once the predictor has used it).
   std::vector<Real> rho0_, drho_;
   std::vector<Vec<D>> vec_scratch_, u0_, du_;
   // the walls' own (small) scratch: through a shared one, fluid-sized buffers moved into the wall arrays

@@ -45,7 +45,7 @@ struct SimilarityRow {
 
 //! The tabulated rows: Jain, Novakovic, Bogaert & van der Meer 2022 (J. Fluid Mech. 934, A26), Table 1, where
 //! Cp is p / (rho V^2): the values here are twice theirs. At 10 and 30 deg they agree with Faltinsen 2005
-//! (Hydrodynamics of High-Speed Marine Vehicles, Table 8.3) as the project's issue quotes it: 77.85 and 6.927.
+//! (Hydrodynamics of High-Speed Marine Vehicles, Table 8.3) as quoted secondhand: 77.85 and 6.927.
 const std::vector<SimilarityRow>& similarity_table();
 //! The row of `beta_deg` (InputError when the table has no such angle: no interpolation between rows).
 const SimilarityRow& similarity_row(Real beta_deg);

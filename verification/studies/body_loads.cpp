@@ -1,5 +1,5 @@
 //! \file body_loads.cpp
-//! \brief Verification study body_loads (method.md §4.1 test 3 and §5; issue 4): the buoyancy of a fixed submerged
+//! \brief Verification study body_loads (method.md §4.1 test 3 and §5): the buoyancy of a fixed submerged
 //! block (2D, rho0 g A) and cube (3D, rho0 g V), without torque; a free plate entering still water with g = 0: the
 //! momentum of body + fluid conserved to round-off while no wall force acts (2D; 3D with six free degrees of freedom at
 //! dt and dt/2) and, in 3D, the angular momentum to the time integration's O(dt^2). Bounds: checks.toml.

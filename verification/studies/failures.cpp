@@ -1,5 +1,5 @@
 //! \file failures.cpp
-//! \brief Verification study failures (issue 7): bad input and failing runs through the real command
+//! \brief Verification study failures: bad input and failing runs through the real command
 //! line. Each checks.toml [[scenario]] runs `slamsph ARGS [--out DIR]` from the repository root with
 //! std::system, and must exit with the stated code and print the stated strings. For failed runs
 //! (exit 3): run.json says "failed" with the message, the last snapshot is complete (every dataset
@@ -133,14 +133,14 @@ int main(int argc, char** argv) {
       if (want == 3) {
         const std::string rj = slurp(dir / "run" / "run.json");
         log.holds(tag + "run.json status failed", rj.find("\"status\": \"failed\"") != std::string::npos,
-                  "issue 7: the manifest records the failure and its message");
+                  "the manifest records the failure and its message");
         std::string which;
         log.holds(tag + "last snapshot complete", snapshot_complete(dir / "run", which),
-                  "issue 7: a last snapshot of the offending state, every dataset readable (" + which + ")");
+                  "a last snapshot of the offending state, every dataset readable (" + which + ")");
         log.holds(tag + "diagnostics.csv whole rows", whole_rows(dir / "run" / "diagnostics.csv"),
-                  "issue 7: everything written before the failure stays valid (no truncated row)");
+                  "everything written before the failure stays valid (no truncated row)");
         if (fs::exists(dir / "run" / "probes.csv"))
-          log.holds(tag + "probes.csv whole rows", whole_rows(dir / "run" / "probes.csv"), "issue 7: outputs written before stay valid");
+          log.holds(tag + "probes.csv whole rows", whole_rows(dir / "run" / "probes.csv"), "outputs written before the failure stay valid");
       }
     }
     top.finish();

@@ -1,5 +1,5 @@
 //! \file free_surface.cpp
-//! \brief Verification study free_surface (method.md §7.3, Marrone et al. 2010; issue 5): the detection of
+//! \brief Verification study free_surface (method.md §7.3, Marrone et al. 2010): the detection of
 //! physics/free_surface.hpp on a square, a disc, a tank with Adami walls, a cube and a 3D tank, regular and jittered,
 //! with an isolated particle: precision and recall against the outer particle layer, the RMS angle of the outward
 //! normal farther than 3h from any wall dummy (within 3h: reported). Bounds: checks.toml.

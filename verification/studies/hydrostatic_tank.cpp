@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
                     "Adami dummies must keep every fluid particle inside the tank");
         if (Ha > 0) {
           log.at_most(tag + "air particles below the interface", static_cast<double>(n_air_below), 0.0,
-                      "issue 3: the air-water interface stays put (no air particle below it)");
+                      "the air-water interface stays put (no air particle below it)");
           log.at_most(tag + "water particles above the interface", static_cast<double>(n_water_above), 0.0,
                       "the interface stays put (no water particle above it)");
         }

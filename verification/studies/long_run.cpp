@@ -1,5 +1,5 @@
 //! \file long_run.cpp
-//! \brief Verification study long_run (issue 7, item 5): the 2D hydrostatic water tank over >= 1e5 steps, once per
+//! \brief Verification study long_run: the 2D hydrostatic water tank over >= 1e5 steps, once per
 //! checks.toml [[run]]: the total energy E = sum_a m_a (|u_a|^2 / 2 - g . x_a + e(rho_a)), e = int_rho0^rho p / r^2 dr
 //! (0 below rho0, where the cut-off clips p), and the mean bottom-row pressure every 500 steps; checked: the energy
 //! change and growth from t_ref, the bottom-pressure drift, the final profile (method.md §4.1). A failed run records
@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
       continue;
     }
     log.precondition(tag + "run completed", failure.empty(), failure.empty() ? "ran to t_end" : "the run failed: " + failure);
-    log.at_least(tag + "steps run", static_cast<double>(sim.step_count()), static_cast<double>(min_steps), "issue 7: at least 1e5 steps");
+    log.at_least(tag + "steps run", static_cast<double>(sim.step_count()), static_cast<double>(min_steps), "a fluid at rest must stay at rest over at least 1e5 steps");
     log.at_most(tag + "|E(t_end) - E(t_ref)| / (M g H / 2)", std::fabs(E1 - E_ref) / E_scale, b_E.max, b_E.why);
     log.at_most(tag + "(E(t_end) - E(t_ref)) / (M g H / 2)", (E1 - E_ref) / E_scale, b_G.max, b_G.why);
     log.at_most(tag + "max over t of (E(t) - E(t_ref)) / (M g H / 2), every 500 steps", std::max(growth_max, E1 - E_ref) / E_scale,

@@ -1,5 +1,5 @@
 //! \file panel_records.cpp
-//! \brief Verification study panel_records (issue 6): a panel-study run recorded (`panel-study --record`, no snapshots)
+//! \brief Verification study panel_records: a panel-study run recorded (`panel-study --record`, no snapshots)
 //! and restored into a fresh folder (`--restore`) collects to the run's own measures and field pictures; a record of
 //! other solver code or another configuration is not restored, a folder holding a run of its own is left alone, an
 //! interrupted run is not recorded. Runs the real slamsph on a copy of verification/panel_records inside --out.

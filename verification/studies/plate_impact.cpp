@@ -1,5 +1,5 @@
 //! \file plate_impact.cpp
-//! \brief Verification study plate_impact (issue 4, cases.md §A): the flat plate driven at a constant
+//! \brief Verification study plate_impact (cases.md §A): the flat plate driven at a constant
 //! U = 5.5 m/s into still water without air, from contact (impulsive start). Before edge relief reaches
 //! the centre (l/(2c)) the centre pressure is the exact 1D Tait piston value 1.030 rho0 c0 U (method.md
 //! §3.1), at every dx of checks.toml. Runs the case

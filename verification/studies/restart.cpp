@@ -1,5 +1,5 @@
 //! \file restart.cpp
-//! \brief Verification study restart (issue 7): an interrupted run (checkpoint after N steps) continued with
+//! \brief Verification study restart: an interrupted run (checkpoint after N steps) continued with
 //! --restart must equal the uninterrupted run bit for bit: final snapshots compared byte by byte (fluid and
 //! wall arrays), and every output file (text byte for byte, snapshots array by array). Runs through run::run_case.
 //! Cases: checks.toml (one interrupted at a step that is neither a probe sample nor a snapshot step).

@@ -1,5 +1,5 @@
 //! \file shifting_disorder.cpp
-//! \brief Verification study shifting_disorder (seed Eq. 14, method.md §7; issue 5): the Lobovsky dam break at a coarse
+//! \brief Verification study shifting_disorder (seed Eq. 14, method.md §7): the Lobovsky dam break at a coarse
 //! dx, once per checks.toml [[run]] (no shifting; the default shifting, checked; no density update, reported). At each
 //! sample time, over the bulk water particles (interior, no surface or splash particle within 3h): the standard
 //! deviation of div r and the RMS of h |grad C|; at the last, both lower with shifting than without (checks.toml).

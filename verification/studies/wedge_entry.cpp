@@ -1,5 +1,5 @@
 //! \file wedge_entry.cpp
-//! \brief Verification study wedge_entry (docs/cases.md §E; issue 34): a symmetric wedge driven at constant V into
+//! \brief Verification study wedge_entry (docs/cases.md §E): a symmetric wedge driven at constant V into
 //! still water without gravity (wedge.toml, builder wedge_2d) against Wagner's theory and the similarity solution
 //! (exact/wedge_entry.hpp). Per deadrise and spacing of checks.toml, from `sample_from` t_end: Cp against z/(V t),
 //! Cp_max, its position, F/(rho V^3 t), the collapse. make verify runs `dx`; make verify-full `dx_full` (observed
@@ -54,7 +54,7 @@ struct Face {
   double length;
 };
 
-//! The four readings of the pressure at a face point x (issue 34 item 6): the probe's Shepard mean of the fluid
+//! The four readings of the pressure at a face point x: the probe's Shepard mean of the fluid
 //! within the support (io/probes.hpp), the largest fluid-particle pressure within h, the Shepard mean of the body's
 //! dummy pressures (Eq. 9) within h; the sensor is the probe's reading averaged over a face segment (see below).
 struct Reading {
@@ -292,7 +292,7 @@ Measures ladder(const Angle& a, const Setup& st, const sph::harness::Bound& coll
   const std::string at = fmt(a.beta_deg) + " deg, dx = " + fmt(a.dx.back()) + " m (c_end/dx = " + fmt(a.c_end / a.dx.back(), 3) + ")";
   log.at_most(at + ": mirror symmetry, largest |right - left|/mean of the faces' Cp_max over the samples", fine.asym, st.symmetry.max,
               st.symmetry.why);
-  if (st.full) {  // the references' checks belong to the finest rung (issue 34): make verify-full
+  if (st.full) {  // the references' checks belong to the finest rung: make verify-full
     log.near_rel(at + ": Cp_max (probe, mean over the samples) against the similarity solution", fine.cp_max, ref.cp_max, a.cp_rel_tol, a.cp_why);
     log.at_most(at + ": collapse, (max - min)/mean of Cp_max over the samples", fine.cp_spread, collapse.max, collapse.why);
   }

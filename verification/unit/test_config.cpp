@@ -1,5 +1,5 @@
 //! \file test_config.cpp
-//! \brief Unit tests of case-file validation (issue 7): one test per rule (unknown keys, wrong types,
+//! \brief Unit tests of case-file validation: one test per rule (unknown keys, wrong types,
 //! dx <= 0, h/dx out of range, CFL outside (0, 1], rho0/c0 <= 0, gamma <= 1, probes outside the domain,
 //! no phase, unknown builder/option names), each rejected with an InputError naming the key; and a
 //! randomized test that feeds 3000 mutated case files to the loader and asserts it never crashes or hangs.
@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(one_rule_each) {
     const std::string msg = rejection(kValid, {r.set});
     SPH_CHECK(log().holds("rejects " + r.what + " (--set " + r.set + ") naming " + r.key,
                           !msg.empty() && msg.find(r.key) != std::string::npos,
-                          "issue 7: bad input gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
+                          "bad input gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
   }
   {
     const std::vector<std::string> one_d{"case.dimension=1", "domain.min=[-0.1]", "domain.max=[0.3]", "probe.p.position=[0.1]"};
@@ -122,7 +122,7 @@ min = [0.0, 0.0]
 max = [1.0, 1.0]
 )");
   SPH_CHECK(log().holds("rejects a case without [[phase]]", no_phase.find("[[phase]]") != std::string::npos,
-                        "issue 7: empty phases are an error; got: " + no_phase));
+                        "empty phases are an error; got: " + no_phase));
   {
     std::string five = kValid;
     for (int k = 1; k < 5; ++k)
@@ -162,6 +162,6 @@ BOOST_AUTO_TEST_CASE(mutated_case_files_never_crash) {
     }
   }
   SPH_CHECK(log().at_most("mutated case files ending in an unexpected exception", static_cast<double>(other), 0.0,
-                          "issue 7: the loader never crashes; accepted " + std::to_string(accepted) + ", rejected " +
+                          "the loader never crashes; accepted " + std::to_string(accepted) + ", rejected " +
                               std::to_string(rejected) + " of 3000"));
 }

@@ -1,5 +1,5 @@
 //! \file test_panel.cpp
-//! \brief Unit tests of the panel_2d builder (issue 6) on the LNG preset (validation/lng_panel/panel.toml): every edge
+//! \brief Unit tests of the panel_2d builder on the LNG preset (validation/lng_panel/panel.toml): every edge
 //! on a lattice line (the corner and dent-tip heights at 8 and 2 mm, exact from the dimensions and the lattice rule),
 //! no fluid in the panel and none closer than dx/2, the dummies filling the lattice panel, every probe on the wetted
 //! surface at each spacing of the ladder, a case-file dimension moving the geometry, bad descriptions rejected by key.
@@ -59,7 +59,7 @@ BOOST_AUTO_TEST_CASE(lng_preset_geometry) {
   // a dimension change in the case file moves the geometry, no code involved
   const auto s2 = sph::cases::build_scene<2>(sph::run::load_case(kCase, {"run.dx=0.008", "geometry.gap=0.02", "geometry.dent_protrusion=[0.04, 0.04]"}));
   SPH_CHECK(log().near("left corner above the dent tip with 40 mm dents, dx = 8 mm [m]", point(s2, "left_corner")[1] - point(s2, "pivot")[1],
-                       -0.064 * std::sin(th) + 0.04 * std::cos(th), 1e-12, "issue 6: a reader changes a panel dimension in the case file (40 mm = 5 dx)"));
+                       -0.064 * std::sin(th) + 0.04 * std::cos(th), 1e-12, "a reader changes a panel dimension in the case file (40 mm = 5 dx)"));
   // the paper's 2 mm: 15 dx wide dents, left edges 22.5 dx -> 23 dx (0.046) and 112.5 dx -> 113 dx (0.226)
   const auto s3 = sph::cases::build_scene<2>(sph::run::load_case(kCase, {"run.dx=0.002", "geometry.gap=0.02"}));
   SPH_CHECK(log().near("left corner above the left dent tip at 4 deg, dx = 2 mm [m]", point(s3, "left_corner")[1] - point(s3, "pivot")[1],
@@ -114,7 +114,7 @@ BOOST_AUTO_TEST_CASE(bad_panels_are_rejected) {
   for (const auto& r : rules) {
     const std::string msg = rejection({"run.dx=0.008", r.set});
     SPH_CHECK(log().holds("rejects " + r.what + " (--set " + r.set + ") naming " + r.key, !msg.empty() && msg.find(r.key) != std::string::npos,
-                          "issue 6 / 7: a bad panel gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
+                          "a bad panel gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
   }
   // The thickness rule applies to the panel built (whole dx), not the nominal one. At dx = 8 mm, h = 1.1 dx: 3h = 26.4 mm;
   // 27.5 mm passes nominally but becomes 3 dx = 24 mm on the lattice (rejected). At h = 1.2 dx (3h = 28.8 mm), 28.5 mm

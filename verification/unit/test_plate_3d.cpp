@@ -1,5 +1,5 @@
 //! \file test_plate_3d.cpp
-//! \brief Unit tests of the flat_plate_3d builder and the 3D [[body]] keys (issue 4 item 1 in 3D): the
+//! \brief Unit tests of the flat_plate_3d builder and the 3D [[body]] keys: the
 //! tilted plate's lowest corner lies `gap` above the still water (exact), its dummies fill the block,
 //! the fluid keeps clear of it, the default inertia is the uniform block's rotated with the tilt, and
 //! bad 3D plates and body keys are rejected naming the key.
@@ -74,6 +74,6 @@ BOOST_AUTO_TEST_CASE(bad_plates_and_body_keys_rejected) {
     const std::string msg = rejection({r.set});
     SPH_CHECK(log().holds("flat_plate_3d rejects " + r.what + " (--set " + r.set + ") naming " + r.key,
                           !msg.empty() && msg.find(r.key) != std::string::npos,
-                          "issue 7: bad input gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
+                          "bad input gets one message naming the key; got: " + (msg.empty() ? "accepted" : msg)));
   }
 }

@@ -1,5 +1,5 @@
 //! \file test_rigid_body.cpp
-//! \brief Unit tests of the rigid body alone (bodies/rigid_body.hpp, method.md §5; issue 4 item 1), integrated with the
+//! \brief Unit tests of the rigid body alone (bodies/rigid_body.hpp, method.md §5), integrated with the
 //! engine's explicit-midpoint stages: the torque-free symmetric top against its exact body-frame precession, a constant
 //! torque about a principal axis (3D = 2D), Eq. 11's dummy velocity and acceleration against finite differences of the
 //! rigid motion, the rotation locks, the checkpoint state round trip.

@@ -1,7 +1,7 @@
 //! \file test_sensor.cpp
-//! \brief Unit tests of the sensor-face quadrature of pressure probes (solver/io/probes.hpp, issue 4 item 2:
-//! "averaged over a sensor diameter"): the weights sum to 1, every point lies on the face (normal to
-//! [[probe]] normal, within the radius), and the mean of polynomials over the segment (2D) and disc (3D)
+//! \brief Unit tests of the sensor-face quadrature of pressure probes (solver/io/probes.hpp: a probe may average
+//! over its sensor's diameter, method.md §10 item 6): the weights sum to 1, every point lies on the face (normal
+//! to [[probe]] normal, within the radius), and the mean of polynomials over the segment (2D) and disc (3D)
 //! is exact to round-off up to the degree the Gauss-Legendre rule integrates exactly.
 #define BOOST_TEST_MODULE sensor
 #include "unit/test_support.hpp"

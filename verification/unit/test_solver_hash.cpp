@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(version_cmake_end_to_end) {
   BOOST_TEST_MESSAGE("solver hash of a copy of solver/: " << h0 << ", comment edited " << h1 << ", 2.0 -> 3.0 " << h2);
   SPH_CHECK(log().holds("version.cmake ran and gave a 16-digit hash", h0.size() == 16 && h0.find_first_not_of("0123456789abcdef") == std::string::npos,
                         "the build stamps the hash through cmake/version.cmake"));
-  SPH_CHECK(log().holds("a comment-only change keeps the solver hash", h0 == h1, "records of long runs survive comment edits (issue 35)"));
+  SPH_CHECK(log().holds("a comment-only change keeps the solver hash", h0 == h1, "records of long runs survive comment edits"));
   SPH_CHECK(log().holds("a one-character code change (2.0 -> 3.0 in pvrs.hpp) alters the solver hash", h2 != h0 && h2.size() == 16,
                         "another numerics must not continue or restore a run"));
 }

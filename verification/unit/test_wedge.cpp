@@ -49,9 +49,9 @@ BOOST_AUTO_TEST_CASE(wagner_closed_forms) {
 
 BOOST_AUTO_TEST_CASE(similarity_table) {
   SPH_CHECK(log().near_rel("similarity Cp_max at 30 deg", sph::exact::similarity_row(30).cp_max, 6.927, 2e-3,
-                           "Faltinsen 2005 Table 8.3 as the issue quotes it (6.927); Jain et al. 2022 Table 1: 3.46 x 2 = 6.92"));
+                           "Faltinsen 2005 Table 8.3 as quoted secondhand (6.927); Jain et al. 2022 Table 1: 3.46 x 2 = 6.92"));
   SPH_CHECK(log().near_rel("similarity Cp_max at 10 deg", sph::exact::similarity_row(10).cp_max, 77.85, 2e-3,
-                           "Faltinsen 2005 Table 8.3 as the issue quotes it (77.85); Jain et al. 2022 Table 1: 38.92 x 2 = 77.84"));
+                           "Faltinsen 2005 Table 8.3 as quoted secondhand (77.85); Jain et al. 2022 Table 1: 38.92 x 2 = 77.84"));
   bool below = true;
   for (const auto& r : sph::exact::similarity_table()) below = below && r.cp_max < sph::exact::Wagner{r.beta_deg * kDeg}.cp_max_leading();
   SPH_CHECK(log().holds("the similarity Cp_max lies below Wagner's pi^2/(4 tan^2 beta) at every tabulated angle", below,

@@ -4,6 +4,16 @@ BUILD ?= build
 JOBS  ?= 2
 TIER  ?= default
 
+# OpenMP threads waiting at a barrier spin for at most 10^4 iterations before they sleep (libgomp's default spins
+# 3e5): on a machine shared with other work a spinning thread takes the core from the one it waits for. Measured
+# (make bench, docs/dev/benchmark.md, 5e26855): beside one busy process per core a 2-thread run takes 2.2x its
+# quiet time instead of 3.2x, and no longer alone. The results do not depend on it. GOMP_SPINCOUNT or
+# OMP_WAIT_POLICY set in the environment take precedence.
+ifeq ($(origin OMP_WAIT_POLICY),undefined)
+GOMP_SPINCOUNT ?= 10000
+export GOMP_SPINCOUNT
+endif
+
 .PHONY: all deps build verify verify-full validate reports bench clean
 
 all: build

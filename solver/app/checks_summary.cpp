@@ -1,10 +1,8 @@
 //! \file checks_summary.cpp
-//! \brief `slamsph checks-summary DIR [--tex-dir OUT] [--ctest-failed FILE] [--label NAME] [--baseline FILE --tier T
-//! [--partial]] [--status FILE]`: collects the check records of a run of the suites, adds one FAIL record for every
-//! CTest test that failed without recording a failure (a crash, an abort), writes the LaTeX tables and the status
-//! page, and prints "NAME: N passed, N failed" (comparisons; preconditions such as "run completed" apart), with a
-//! baseline followed by "N known failures, N unexpected". Exit 1 when anything failed (with a baseline: anything
-//! unexpected).
+//! \brief `slamsph checks-summary DIR [options]` (docs/user/commands.md): the check records of a run of the suites
+//! (a CTest test that crashed without a record gets a failed one), the tally of comparisons with the preconditions
+//! apart, with a baseline the known and unexpected results, the LaTeX tables, the status page and the validation
+//! summary. Exit 1 when anything failed (with a baseline: when anything is unexpected).
 #include <chrono>
 #include <cmath>
 #include <ctime>

@@ -1,10 +1,8 @@
 //! \file keys_cmd.cpp
-//! \brief `slamsph keys [--markdown] [--check FILE] [CASE.toml|DIR ...]`: every key of a case file, as the code
-//! reads it. Each case file given (default: every one under the repository's validation/ and verification/) is
-//! parsed and built with an io::KeyLog noting each key the parser and the builder read (type, default, allowed
-//! values); the union, with the units and meanings of key_meanings.cpp, is the reference page
-//! docs/user/case-file.md. --check compares that page with the output and records the checks (stale page, a key
-//! without a meaning, a meaning of no key read).
+//! \brief `slamsph keys [--markdown] [--check PAGE] [CASE.toml|DIR ...]`: every case-file key as the code reads it.
+//! The repository's case files are parsed and built with an io::KeyLog (each key's type, default, allowed values);
+//! with the units and meanings of key_meanings.cpp that is the page docs/user/case-file.md, which --check compares
+//! with the output (and every key with a meaning, every meaning with a key read).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>

@@ -4,6 +4,7 @@
 //! (case.toml + checks.toml: validate-case), the flat-plate study or an insulation-panel study (study.toml `driver`).
 //! --list prints its independent units (runs that can go side by side), --unit runs one, --collect measures what
 //! has run and writes the check records; --record/--restore keep and bring back the long runs (panels).
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -87,13 +88,26 @@ int single_unit(const StudyArgs& a, const std::string& name, int (*driver)(const
   return 0;  // --collect: its unit wrote the check records; --record, --restore: it keeps no records
 }
 
+//! A panel study's units at a tier: its points, and its open-choice variants at the tier of [choices].
+std::vector<std::string> panel_units(const std::string& dir, const std::string& tier) {
+  const PanelStudy s = read_panel_study(dir, tier);
+  std::vector<std::string> out;
+  for (const auto& p : s.points) out.push_back(p.name);
+  if (s.has_choices && s.choices.tier == tier)
+    for (const auto& v : s.choices.variants) out.push_back("choice:" + v.name);
+  return out;
+}
+
 int panel(const StudyArgs& a) {
+  const std::vector<std::string> units = panel_units(a.dir, a.tier);
   if (a.mode == "--list") {
-    const PanelStudy s = read_panel_study(a.dir, a.tier);
-    for (const auto& p : s.points) std::cout << p.name << "\n";
-    if (s.has_choices && s.choices.tier == a.tier)
-      for (const auto& v : s.choices.variants) std::cout << "choice:" << v.name << "\n";
+    for (const auto& u : units) std::cout << u << "\n";
     return 0;
+  }
+  if (a.mode == "--unit" && std::find(units.begin(), units.end(), a.unit) == units.end()) {
+    std::string names;
+    for (const auto& u : units) names += (names.empty() ? "" : ", ") + u;
+    throw InputError("study " + a.dir + ": --unit " + a.unit + " is not a unit of it at tier " + a.tier + " (its units: " + names + ")");
   }
   if (a.mode == "--unit")
     return a.unit.rfind("choice:", 0) == 0 ? run_panel_study(with(a, {"--choice", a.unit.substr(7)}))
